@@ -75,9 +75,11 @@ int main(int argc, char** argv) {
       // surface.
       const bool fitted = o.angle_of_repose_deg != 0.0 || o.surface_bend_deg != 0.0;
       std::printf(
-          "%s: %zu particles, angle %.2f deg, bend %.2f deg, fill %.3f, mean speed %.4f m/s%s\n",
+          "%s: %zu particles, angle %.2f deg, bend %.2f deg, fill %.3f, mean speed %.4f m/s, "
+          "wall slip %.3f, coordination %.2f%s\n",
           argv[k], sim.size(), o.angle_of_repose_deg, o.surface_bend_deg, o.fill_level,
-          o.mean_speed_m_per_s, fitted ? "" : " (no surface fitted: left out)");
+          o.mean_speed_m_per_s, o.wall_slip_ratio, o.coordination_number,
+          fitted ? "" : " (no surface fitted: left out)");
       if (fitted) angles.push_back(o.angle_of_repose_deg);
     }
     if (angles.empty()) {

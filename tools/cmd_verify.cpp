@@ -1,6 +1,7 @@
 // `scaleup verify (LAB.json (--scale N | --diameter D [--length L]) | PROPOSAL.json) --out DIR`:
 // the design's two scales simulated by DEM, and whether their RSD curves collapse (Secs. 4.3, 5.1).
 #include "commands.hpp"
+#include "fidelity_options.hpp"
 #include "output_files.hpp"
 #include "scene_builder.hpp"
 #include "verify_report.hpp"
@@ -21,9 +22,9 @@ namespace {
 using nlohmann::json;
 
 struct VerifyOptions {
-  std::string input_file, out_dir, resume_dir, geometry = "slice", tolerance = "2%";
-  std::string particle_diameter, checkpoint_every = "5 min", settle = "1 s";
-  std::optional<double> scale, diameter_ratio, extra_revolutions, slice_width_factor;
+  std::string input_file, out_dir, resume_dir, tolerance = "2%", checkpoint_every = "5 min";
+  FidelityOptions fidelity;
+  std::optional<double> scale;
   std::string diameter, length;
   int replicates = 1, cores = 0;
   long seed = 1;
@@ -31,24 +32,18 @@ struct VerifyOptions {
 };
 
 json options_json(const VerifyOptions& o) {
-  const auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(); };
-  return {{"input_file", o.input_file}, {"geometry", o.geometry}, {"tolerance", o.tolerance},
-          {"particle_diameter", o.particle_diameter}, {"checkpoint_every", o.checkpoint_every},
-          {"settle", o.settle}, {"scale", opt(o.scale)}, {"diameter_ratio", opt(o.diameter_ratio)},
-          {"extra_revolutions", opt(o.extra_revolutions)},
-          {"slice_width_factor", opt(o.slice_width_factor)}, {"diameter", o.diameter},
+  return {{"input_file", o.input_file}, {"tolerance", o.tolerance},
+          {"checkpoint_every", o.checkpoint_every}, {"fidelity", to_json(o.fidelity)},
+          {"scale", o.scale ? json(*o.scale) : json()}, {"diameter", o.diameter},
           {"length", o.length}, {"replicates", o.replicates}, {"seed", o.seed}};
 }
 
 VerifyOptions options_from(const json& j, const VerifyOptions& given) {
   VerifyOptions o = given;
-  const auto opt = [&](const char* k) {
-    return j[k].is_null() ? std::nullopt : std::optional<double>(j[k].get<double>());
-  };
-  o.input_file = j["input_file"], o.geometry = j["geometry"], o.tolerance = j["tolerance"];
-  o.particle_diameter = j["particle_diameter"], o.checkpoint_every = j["checkpoint_every"];
-  o.settle = j["settle"], o.scale = opt("scale"), o.diameter_ratio = opt("diameter_ratio");
-  o.extra_revolutions = opt("extra_revolutions"), o.slice_width_factor = opt("slice_width_factor");
+  o.input_file = j["input_file"], o.tolerance = j["tolerance"];
+  o.checkpoint_every = j["checkpoint_every"];
+  o.fidelity = fidelity_options_from(j["fidelity"]);
+  o.scale = j["scale"].is_null() ? std::nullopt : std::optional<double>(j["scale"].get<double>());
   o.diameter = j["diameter"], o.length = j["length"], o.replicates = j["replicates"];
   o.seed = j["seed"];
   return o;
@@ -56,31 +51,6 @@ VerifyOptions options_from(const json& j, const VerifyOptions& given) {
 
 double option_length(const std::string& option, const std::string& text) {
   return parse_quantity(json(text), Dimension::length, option);
-}
-
-Fidelity fidelity_of(const VerifyOptions& o) {
-  Fidelity f;
-  if (o.geometry == "full") f.geometry = Geometry::full;
-  else if (o.geometry != "slice")
-    throw InputError("--geometry = \"" + o.geometry + "\": expected slice or full");
-  if (o.slice_width_factor) {
-    if (!(*o.slice_width_factor > 0)) throw InputError("--slice-width-factor: must be above 0");
-    f.slice_width_factor = *o.slice_width_factor;
-  }
-  if (!o.particle_diameter.empty() && o.diameter_ratio)
-    throw InputError("--particle-diameter and --diameter-ratio: give one of them");
-  if (!o.particle_diameter.empty())
-    f.particle_diameter_m = option_length("--particle-diameter", o.particle_diameter);
-  if (o.diameter_ratio) {
-    if (!(*o.diameter_ratio >= 2)) throw InputError("--diameter-ratio: D/d must be at least 2");
-    f.diameter_ratio = o.diameter_ratio;
-  }
-  if (o.extra_revolutions) {
-    if (!(*o.extra_revolutions >= 0)) throw InputError("--extra-revolutions: must be >= 0");
-    f.extra_revolutions = o.extra_revolutions;
-  }
-  f.settle_max_s = parse_quantity(json(o.settle), Dimension::time, "--settle");
-  return f;
 }
 
 struct Scales {
@@ -144,7 +114,7 @@ void run_verify(VerifyOptions o) {
   if (o.replicates < 1) throw InputError("--replicates: must be at least 1");
   const json lib_input = without_dem_block(input, dem_block);
   const DemSettings dem_settings = read_dem_settings(dem_block);
-  const Fidelity fidelity = fidelity_of(o);
+  const Fidelity fidelity = fidelity_from(o.fidelity);
   const double checkpoint_s =
       parse_quantity(json(o.checkpoint_every), Dimension::time, "--checkpoint-every");
   const Scales sc = design_scales(lib_input, o);
@@ -257,17 +227,9 @@ void add_verify_command(CLI::App& app) {
   cmd->add_option("--length", o->length, "plant length (with --diameter)");
   cmd->add_option("--out", o->out_dir, "report directory, created if missing")->type_name("DIR");
   cmd->add_flag("--json", o->json_out, "the stdout summary as JSON");
-  cmd->add_option("--geometry", o->geometry, "slice (default: periodic, one nozzle) or full");
-  cmd->add_option("--slice-width-factor", o->slice_width_factor,
-                  "slice width / wetted spot diameter (default 1; at least 2.2 d)");
-  cmd->add_option("--particle-diameter", o->particle_diameter,
-                  "coarse-grain: the same d at both scales (default: the real size)");
-  cmd->add_option("--diameter-ratio", o->diameter_ratio, "coarse-grain: the same D/d at both scales");
-  cmd->add_option("--extra-revolutions", o->extra_revolutions,
-                  "revolutions after the end of spray (default 10 % of the spray revolutions)");
+  add_fidelity_options(cmd, o->fidelity);
   cmd->add_option("--replicates", o->replicates, "seeds per scale (default 1; >= 2: noise band)");
   cmd->add_option("--seed", o->seed, "base seed: replicate k uses seed + k (default 1)");
-  cmd->add_option("--settle", o->settle, "longest settling before rotation (default 1 s)");
   cmd->add_option("--tolerance", o->tolerance, "group tolerance of a proposal (default 2%)");
   cmd->add_option("--cores", o->cores, "cores to use (default: all)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "wall time (default \"5 min\")");

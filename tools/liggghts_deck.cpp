@@ -290,7 +290,8 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
              periodic ? length : length + margin),
       "drum.diameter, drum.length");
   add(deck, "create_box 2 box");
-  add(deck, format("neighbor %.10g bin", 0.25 * d_min), "skin: a quarter of the smallest diameter");
+  add(deck, format("neighbor %.10g bin", 0.25 * d_min),
+      "skin d/4: LIGGGHTS ran this slice fastest with it (of d/10, d/4, d/2)");
   add(deck, "neigh_modify delay 0");
   deck += "\n";
   materials(deck, s, o.rolling);

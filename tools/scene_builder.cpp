@@ -45,6 +45,8 @@ json to_json(const Fidelity& f) {
   j["diameter_ratio"] = f.diameter_ratio ? json(*f.diameter_ratio) : json();
   j["extra_revolutions"] = f.extra_revolutions ? json(*f.extra_revolutions) : json("10 %");
   j["rayleigh_fraction"] = f.rayleigh_fraction;
+  j["shear_modulus_scale"] = f.shear_modulus_scale;
+  j["replay_revolutions"] = f.replay_revolutions ? json(*f.replay_revolutions) : json("off");
   j["settle_max_s"] = f.settle_max_s;
   j["samples_per_run"] = f.samples_per_run;
   return j;
@@ -156,6 +158,9 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
   sc.particle = settings.particle;
   sc.particle.density_kg_per_m3 = drum.material.particle_density_kg_per_m3;
   sc.wall = settings.wall;
+  // Softer contacts (issue 6): the Rayleigh time, and with it the step, grows as G^-1/2.
+  sc.particle.shear_modulus_pa *= f.shear_modulus_scale;
+  sc.wall.shear_modulus_pa *= f.shear_modulus_scale;
   sc.rayleigh_fraction = f.rayleigh_fraction;
   sc.settle_max_s = f.settle_max_s;
   const double extra = f.extra_revolutions ? *f.extra_revolutions : 0.1 * b.spray_end_revolutions;
@@ -175,6 +180,17 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
   dem::LiquidModel liquid;
   liquid.pore_volume_m3_per_kg = drum.material.pore_volume_m3_per_kg;
   liquid.transfer_coefficient = settings.transfer_coefficient;
+  if (f.replay_revolutions) {
+    // Replay carries liquid over recorded mechanics, so the mechanics must not depend on it.
+    liquid.mass_follows_liquid = false;
+    dem::ReplaySettings replay;
+    replay.record_revolutions = *f.replay_revolutions;
+    sc.replay = replay;
+    b.notes.push_back("replay: mass_follows_liquid is false, so the flow does not feel the "
+                      "liquid's weight (at most pore volume x liquid density = " +
+                      num(100 * drum.material.pore_volume_m3_per_kg * 1000) +
+                      " % of the dry mass with water)");
+  }
   sc.liquid = liquid;
 
   json& j = b.description;
@@ -197,6 +213,7 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
   j["run_revolutions"] = sc.revolutions;
   j["time_step_s"] = dem::plan_time_step(sc).time_step_s;
   j["seed"] = seed;
+  j["mass_follows_liquid"] = liquid.mass_follows_liquid;
   j["notes"] = b.notes;
   return b;
 }

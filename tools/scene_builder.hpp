@@ -16,7 +16,7 @@ namespace scaleup::cli {
 enum class Geometry { slice, full };
 
 // How closely the simulation follows the real process; every field goes into report.json so a
-// result always says what it was computed with. (Issue 6 adds its knobs here.)
+// result always says what it was computed with. 
 struct Fidelity {
   Geometry geometry = Geometry::slice;
   double slice_width_factor = 1.0;            // slice width / one nozzle's wetted spot diameter
@@ -24,6 +24,8 @@ struct Fidelity {
   std::optional<double> diameter_ratio;       // D/d kept equal across scales instead
   std::optional<double> extra_revolutions;    // after the end of spray; default 10 % of it
   double rayleigh_fraction = 0.2;             // time step / Rayleigh time
+  double shear_modulus_scale = 1.0;           // softer contacts: G x this, dt ~ G^-1/2
+  std::optional<double> replay_revolutions;   // record K revolutions of steady flow, replay
   double settle_max_s = 1.0;
   int samples_per_run = 100;                  // observable and RSD samples over the rotation
 };

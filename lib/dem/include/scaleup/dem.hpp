@@ -62,6 +62,21 @@ struct LiquidModel {
   bool mass_follows_liquid = true;                // dynamics use dry + liquid mass
 };
 
+// Replay of the steady flow (issue 6): once the bed's kinetic energy and surface angle are
+// steady over a revolution, the mechanics of record_revolutions more are recorded (droplet
+// recipients, contact starts and ends, position frames); after that, step() moves only the
+// liquid, over the recording played again and again. At each replay boundary every particle
+// continues as the recorded particle nearest to where it is (a one-to-one matching within its
+// size), so liquid keeps travelling through the bed instead of repeating one orbit. Needs
+// liquid.mass_follows_liquid = false: the recorded flow must not depend on the liquid.
+struct ReplaySettings {
+  double record_revolutions = 2.0;         // K
+  int frames_per_revolution = 50;          // positions kept for samplers and observers
+  double steady_energy_tolerance = 0.1;    // |KE(rev n) / KE(rev n-1) - 1| below this ...
+  double steady_angle_tolerance_deg = 2.0; // ... and the mean surface angle within this
+  double max_wait_revolutions = 6.0;       // record from here even if not yet steady
+};
+
 // How water contents are sampled for an RSD (Sec. 4.1 and 5).
 enum class SamplingMode { all, experiment, axial_bins };
 struct Sampling {
@@ -106,6 +121,7 @@ struct Scene {
   std::optional<SprayModel> spray;
   std::optional<LiquidModel> liquid;              // required when spray is given
   Sampling sampling;
+  std::optional<ReplaySettings> replay;           // requires spray and liquid
   // Stability studies (tests, bench) step past the bound on purpose; scene files cannot.
   bool enforce_time_step_bound = true;
 };
@@ -233,6 +249,21 @@ class Simulation {
   long wall_contacts() const;
   double max_overlap_fraction_seen() const;  // largest delta/R_min since construction
   long neighbour_rebuilds() const;
+
+  // Replay (scene.replay): which phase the run is in and what the recording holds.
+  struct ReplayStatus {
+    enum class Phase { off, waiting_for_steady_flow, recording, replaying } phase = Phase::off;
+    bool steady_detected = false;            // false: recording began at max_wait_revolutions
+    double recording_start_revolutions = 0;
+    double replay_start_revolutions = 0;
+    long recorded_steps = 0;
+    long contact_events = 0;                 // contact starts (and ends, for per_step)
+    long droplet_hits = 0;
+    double recording_mib = 0;
+    long boundaries = 0;                     // replay boundaries passed (re-identifications)
+    double mean_match_distance_m = 0;        // of the last re-identification
+  };
+  ReplayStatus replay_status() const;
 
   struct Impl;  // defined in the library's private sources
 
