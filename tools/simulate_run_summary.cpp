@@ -157,6 +157,34 @@ RunResult finish_run(const dem::Scene& scene, const RunOptions& options, dem::Si
                          "give more run.revolutions");
     s["warnings"] = warnings;
   }
+  if (scene.replay) {
+    using Phase = dem::Simulation::ReplayStatus::Phase;
+    const dem::Simulation::ReplayStatus r = sim.replay_status();
+    const char* phase = r.phase == Phase::replaying   ? "replaying"
+                        : r.phase == Phase::recording ? "recording"
+                                                      : "waiting_for_steady_flow";
+    s["replay"] = {{"phase", phase},
+                   {"record_revolutions", scene.replay->record_revolutions},
+                   {"steady_detected", r.steady_detected},
+                   {"recording_start_revolutions", r.recording_start_revolutions},
+                   {"replay_start_revolutions", r.replay_start_revolutions},
+                   {"recorded_steps", r.recorded_steps},
+                   {"contact_events", r.contact_events},
+                   {"droplet_hits", r.droplet_hits},
+                   {"recording_mib", r.recording_mib},
+                   {"boundaries", r.boundaries},
+                   {"mean_match_distance_m", r.mean_match_distance_m},
+                   {"mass_follows_liquid", false},
+                   {"note", "after replay_start_revolutions the liquid moved over the recorded "
+                            "flow; observables of those revolutions are the recording's"}};
+    if (r.phase != Phase::replaying)
+      warnings.push_back(std::string("replay: the run ended while ") + phase +
+                         ", so every step was simulated directly");
+    else if (!r.steady_detected)
+      warnings.push_back("replay: the flow was not steady by max_wait_revolutions (" +
+                         num(scene.replay->max_wait_revolutions) + "); recorded from there");
+    s["warnings"] = warnings;
+  }
   require_finite(s, "summary.json");
   for (const TimeseriesRow& row : result.rows) {
     const dem::Observables& o = row.observed;

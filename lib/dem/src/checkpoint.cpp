@@ -14,7 +14,7 @@
 namespace scaleup::dem {
 namespace {
 
-constexpr char magic[] = "scaleup-checkpoint-1";
+constexpr char magic[] = "scaleup-checkpoint-2";
 
 struct Writer {
   std::ostream& out;
@@ -56,6 +56,21 @@ void fields(IO& io, P& p, N& nl, S& s) {
   io.value(s.wall_contacts);
 }
 
+// The replay's detection sums, its recording and where the replay stands.
+template <class IO, class R>
+void replay_fields(IO& io, R& r) {
+  io.value(r.status); io.value(r.steps_per_revolution); io.value(r.revolution_index);
+  io.value(r.energy_sum); io.value(r.angle_sum); io.value(r.energy_count);
+  io.value(r.angle_count); io.value(r.previous_energy); io.value(r.previous_angle);
+  io.value(r.previous_angle_valid); io.value(r.waited_steps);
+  auto& rec = r.rec;
+  io.value(rec.steps); io.value(rec.frame_steps); io.vector(rec.hit_start); io.vector(rec.hits);
+  io.vector(rec.event_start); io.vector(rec.events); io.vector(rec.open_at_start);
+  io.vector(rec.x); io.vector(rec.v); io.vector(rec.w); io.vector(rec.contacts);
+  io.vector(rec.x_end);
+  io.value(r.cursor); io.value(r.hit_cursor); io.value(r.frame); io.vector(r.open);
+}
+
 }  // namespace
 
 template <class IO>
@@ -74,6 +89,7 @@ void Simulation::save_checkpoint(const std::string& path) const {
   buffer.write(magic, sizeof(magic));
   w.value(s.dt);
   fields(w, s.p, s.neighbours, s);
+  if (s.replay) replay_fields(w, *s.replay);
   const bool has_end = s.spray_end.has_value();
   w.value(has_end);
   w.value(s.spray_end.value_or(0.0));
@@ -112,6 +128,14 @@ Simulation Simulation::load_checkpoint(const Scene& scene, const std::string& pa
     r.value(dt);
     if (dt != s.dt) throw std::runtime_error("written for another scene (time step differs)");
     fields(r, s.p, s.neighbours, s);
+    if (s.replay) {
+      Replay& rp = *s.replay;
+      replay_fields(r, rp);
+      if (rp.status.phase == Simulation::ReplayStatus::Phase::recording) s.hit_log = &rp.rec.hits;
+      for (std::size_t k = 0; k < rp.open.size(); ++k)
+        rp.open_index[(static_cast<std::uint64_t>(static_cast<std::uint32_t>(rp.open[k].i)) << 32) |
+                      static_cast<std::uint32_t>(rp.open[k].j)] = k;
+    }
     bool has_end = false;
     double end = 0.0;
     r.value(has_end);

@@ -59,6 +59,7 @@ void Simulation::Impl::spray_step() {
     // The last droplet carries exactly what is left, so the target is met to the last bit.
     const double kg = std::min(droplet_mass, spray_target - sprayed);
     absorb(static_cast<std::size_t>(hit), kg);
+    if (hit_log) hit_log->push_back(hit);
     sprayed += kg;
     ++droplets;
   }

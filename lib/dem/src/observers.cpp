@@ -56,6 +56,11 @@ double fill_level_below(const Simulation::Impl& s, double a, double b, double me
 }  // namespace
 
 std::vector<int> contacts_per_particle(const Simulation::Impl& s) {
+  if (s.replaying() && s.replay->frame >= 0) {  // the neighbour list is the end of the recording's: use the frame's
+    const auto& c = s.replay->rec.contacts;
+    const auto base = c.begin() + static_cast<std::ptrdiff_t>(s.replay->frame * s.p.size());
+    return std::vector<int>(base, base + static_cast<std::ptrdiff_t>(s.p.size()));
+  }
   const Particles& p = s.p;
   const NeighbourList& nl = s.neighbours;
   const std::size_t n = p.size();

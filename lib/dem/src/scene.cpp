@@ -123,6 +123,22 @@ SprayModel read_spray(const InputObject& in) {
   return sp;
 }
 
+ReplaySettings read_replay(const InputObject& in) {
+  ReplaySettings r;
+  r.record_revolutions = in.optional_number("record_revolutions").value_or(r.record_revolutions);
+  if (!(r.record_revolutions >= 0.1)) in.fail("record_revolutions", "must be at least 0.1");
+  r.frames_per_revolution = static_cast<int>(
+      in.optional_integer("frames_per_revolution", 1).value_or(r.frames_per_revolution));
+  r.steady_energy_tolerance =
+      in.optional_number("steady_energy_tolerance").value_or(r.steady_energy_tolerance);
+  r.steady_angle_tolerance_deg =
+      in.optional_number("steady_angle_tolerance_deg").value_or(r.steady_angle_tolerance_deg);
+  r.max_wait_revolutions =
+      in.optional_number("max_wait_revolutions", Bound::non_negative).value_or(r.max_wait_revolutions);
+  in.reject_unknown();
+  return r;
+}
+
 LiquidModel read_liquid(const InputObject& in) {
   LiquidModel lq;
   lq.pore_volume_m3_per_kg = in.quantity("pore_volume", Dimension::specific_volume);
@@ -222,7 +238,11 @@ Scene read_scene(const nlohmann::json& scene_json) {
   if (auto sp = in.optional_object("spray")) s.spray = read_spray(*sp);
   if (auto lq = in.optional_object("liquid")) s.liquid = read_liquid(*lq);
   if (auto sm = in.optional_object("sampling")) s.sampling = read_sampling(*sm);
+  if (auto rp = in.optional_object("replay")) s.replay = read_replay(*rp);
   in.reject_unknown();
+  if (s.replay && !(s.spray && s.liquid && !s.liquid->mass_follows_liquid))
+    in.fail("replay", "needs spray, liquid and liquid.mass_follows_liquid = false (the "
+                      "recorded flow must not depend on the liquid it carries)");
   if (s.spray && !s.liquid) in.fail("spray", "needs a \"liquid\" section (pore_volume)");
   if (s.spray)
     for (std::size_t k = 0; k < s.spray->nozzles.size(); ++k) {

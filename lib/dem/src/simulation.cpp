@@ -48,6 +48,7 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
   thread_count = std::max(1, omp_get_max_threads());
   neighbours.set_threads(thread_count);
   setup_liquid();
+  setup_replay();
   if (!liquid.empty())
     for (std::size_t i = 0; i < n; ++i) absorb(i, initial[i].liquid_kg);
   neighbours.rebuild(p);
@@ -90,6 +91,10 @@ void Simulation::Impl::drift(double h) {
 }
 
 void Simulation::Impl::step() {
+  if (replaying()) {
+    replay_step();
+    return;
+  }
   kick(0.5 * dt);
   drift(dt);
   if (neighbours.needs_rebuild(p)) {
@@ -106,6 +111,7 @@ void Simulation::Impl::step() {
   if (scene.spray && !spray_end && !settling && time - rotation_start >= scene.spray->start_delay_s)
     spray_step();
   if (supersaturated > 0) transfer_step();
+  if (replay && !settling) replay_after_live_step();
 }
 
 void Simulation::Impl::trip(std::size_t i, const std::string& quantity, const std::string& why) const {

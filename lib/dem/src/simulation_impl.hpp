@@ -4,6 +4,7 @@
 #include "contact_law.hpp"
 #include "neighbours.hpp"
 #include "particles.hpp"
+#include "replay.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -48,6 +49,12 @@ struct Simulation::Impl {
   std::mt19937_64 spray_rng;
   bool settling = false;
   std::size_t next_nozzle = 0;
+  std::vector<int>* hit_log = nullptr;  // while recording a replay: droplet recipients
+
+  std::optional<Replay> replay;         // scene.replay (replay.cpp)
+  bool replaying() const {
+    return replay && replay->status.phase == ReplayStatus::Phase::replaying;
+  }
 
   // Guards' and observers' figures of the last force pass.
   double max_overlap_last = 0.0;   // delta / R_min, this pass
@@ -65,6 +72,18 @@ struct Simulation::Impl {
   void spray_step();
   void transfer_step();
   void absorb(std::size_t i, double kg);  // adds liquid and, if asked, its mass
+  // Replay (replay.cpp).
+  using ReplayStatus = Simulation::ReplayStatus;
+  void setup_replay();
+  void replay_after_live_step();
+  void replay_step();
+  bool flow_is_steady();
+  void begin_recording(bool steady);
+  void record_contact_events();
+  void store_frame(std::vector<Eigen::Vector3f>& x_out, bool full);
+  void load_frame(long frame);
+  void reidentify();
+  void replay_transfer(long recorded_step);
   [[noreturn]] void trip(std::size_t particle, const std::string& quantity, const std::string& why) const;
 };
 

@@ -1,0 +1,71 @@
+// Replay of the steady flow (issue 6; settings and contract in scaleup/dem.hpp, ReplaySettings).
+//
+// The liquid model needs three things from the mechanics: which particle each droplet lands on,
+// which contacts begin (per_contact transfer) or are open (per_step), and, for the samplers and
+// observers, where the particles are. A recording keeps exactly these for K revolutions, indexed
+// by the step within the recording; replaying it costs a few memory reads per droplet and per
+// contact event, where the mechanics cost a force pass over every pair in every step.
+#pragma once
+
+#include "scaleup/dem.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace scaleup::dem {
+
+// A contact between particles i < j. Ends (per_step transfer only) are stored as i = -1 - i.
+struct ContactEvent {
+  int i, j;
+};
+
+struct FlowRecording {
+  long steps = 0;                          // recorded steps (a whole number of frames)
+  long frame_steps = 1;                    // steps between frames
+  std::vector<std::int64_t> hit_start{0};  // step s: hits[hit_start[s] .. hit_start[s+1])
+  std::vector<int> hits;                   // droplet recipients, in casting order
+  std::vector<std::int64_t> event_start{0};
+  std::vector<ContactEvent> events;        // per step in pair order (the live pass's order)
+  std::vector<ContactEvent> open_at_start; // per_step: contacts already open at step 0
+  // Frame f: the state before step f * frame_steps, particle-major (f * n + i). Floats: they
+  // feed samplers and observers, never the liquid balance.
+  std::vector<Eigen::Vector3f> x, v, w;
+  std::vector<std::uint8_t> contacts;      // contacts per particle (observers, samplers)
+  std::vector<Eigen::Vector3f> x_end;      // after the last recorded step
+  std::size_t bytes() const;
+};
+
+struct Replay {
+  ReplaySettings settings;
+  Simulation::ReplayStatus status;
+  long steps_per_revolution = 0;
+  // Steady-flow detection: per-revolution means of kinetic energy and surface angle.
+  long revolution_index = -1;
+  double energy_sum = 0, angle_sum = 0;
+  int energy_count = 0, angle_count = 0;
+  double previous_energy = -1, previous_angle = 0;
+  bool previous_angle_valid = false;
+  long waited_steps = 0;
+  FlowRecording rec;
+  // Replay position.
+  long cursor = 0;                          // step within the recording
+  std::int64_t hit_cursor = 0;
+  long frame = -1;                          // frame loaded into the particle arrays
+  std::vector<ContactEvent> open;           // per_step: contacts open now
+  std::unordered_map<std::uint64_t, std::size_t> open_index;  // replay: pair -> place in open
+  std::vector<double> out, in;              // per-particle scratch of one transfer pass
+  std::vector<int> touched;
+};
+
+// A one-to-one assignment target[p] = q of particles at `from` to particles at `to`, nearest
+// first (greedy over candidate pairs sorted by distance), only between particles of the same
+// size class; in a periodic slice z distances are taken to the nearest image. Returns the mean
+// distance of the assignment.
+double match_nearest(const std::vector<Eigen::Vector3f>& from,
+                     const std::vector<Eigen::Vector3f>& to, const std::vector<int>& size_class,
+                     double cell_m, double periodic_length_m, std::vector<int>& target);
+
+}  // namespace scaleup::dem

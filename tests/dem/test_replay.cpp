@@ -1,0 +1,177 @@
+// Replay of the steady flow (issue 6): what it must keep exactly (liquid, the spray's schedule,
+// checkpoints) and the one-to-one re-identification it rests on. How far its RSD curves are from
+// a direct run's is measured by `scaleup bench fidelity`, not asserted here.
+#include "scenes.hpp"
+
+#include "../../lib/dem/src/replay.hpp"  // match_nearest, an internal of lib/dem
+
+#include "scaleup/scaling.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+using namespace scaleup::dem;
+
+namespace {
+
+// A small fast-turning slice whose spray lasts several revolutions, recording half a revolution.
+Scene replay_slice(LiquidModel::Transfer transfer) {
+  Scene s;
+  s.drum_diameter_m = 0.06;
+  s.drum_length_m = 0.02;
+  s.speed_rad_per_s = 30.0 * 2.0 * M_PI / 60.0;
+  s.particle_size.mean_m = 5e-3;
+  s.particle_count = 90;
+  s.settle_max_s = 0.3;
+  LiquidModel liquid;
+  liquid.mass_follows_liquid = false;
+  liquid.transfer = transfer;
+  s.liquid = liquid;
+  SprayModel spray;
+  spray.flow_rate_m3_per_s = 1.0e-3 / 3600.0;  // 1 L/h on ~9 g: the spray ends in ~6 rev
+  spray.nozzles = {Nozzle{0.01, 0.0, 0.02}};
+  s.spray = spray;
+  ReplaySettings replay;
+  replay.record_revolutions = 0.5;
+  replay.frames_per_revolution = 20;
+  replay.max_wait_revolutions = 1.0;
+  s.replay = replay;
+  return s;
+}
+
+double revolution_s(const Scene& s) { return 2.0 * M_PI / s.speed_rad_per_s; }
+
+}  // namespace
+
+TEST_CASE("replay conserves liquid and ends the spray when the direct run does",
+          "[dem][replay]") {
+  for (auto transfer : {LiquidModel::Transfer::per_contact, LiquidModel::Transfer::per_step}) {
+    const Scene s = replay_slice(transfer);
+    Scene direct_scene = s;
+    direct_scene.replay.reset();
+    Simulation replayed(s), direct(direct_scene);
+    replayed.settle();
+    direct.settle();
+    const long per_revolution = std::lround(revolution_s(s) / replayed.time_step().time_step_s);
+    while (!replayed.spray_finished()) {
+      replayed.step(per_revolution / 4);
+      REQUIRE(replayed.revolutions() < 30.0);
+    }
+    while (!direct.spray_finished()) direct.step(per_revolution / 4);
+    replayed.step(2 * per_revolution);
+    const Simulation::ReplayStatus r = replayed.replay_status();
+    INFO("transfer " << (transfer == LiquidModel::Transfer::per_step ? "per_step" : "per_contact")
+                     << ": recording from " << r.recording_start_revolutions << " rev, "
+                     << r.contact_events << " contact events, " << r.droplet_hits
+                     << " droplets, " << r.recording_mib << " MiB, mean match distance "
+                     << r.mean_match_distance_m << " m");
+    REQUIRE(r.phase == Simulation::ReplayStatus::Phase::replaying);
+    CHECK(r.boundaries >= 5);
+    // Steady by then, or recording from max_wait_revolutions (checked once a frame).
+    CHECK(r.recording_start_revolutions <= 1.0 + 1.0 / 20 + 1e-9);
+    CHECK(r.contact_events > 0);
+    CHECK(r.droplet_hits > 0);
+    // A contact event or a droplet per stored particle-frame would not be compact: the frames
+    // hold 37 bytes per particle, the rest is the events.
+    CHECK(r.recording_mib < 5.0);
+    // A matched particle moves less than a diameter on average (the bed at the end of the
+    // recording resembles the bed at its start).
+    CHECK(r.mean_match_distance_m < s.particle_size.mean_m);
+    // The droplet schedule is the live one, step for step (same rate, same rounding).
+    CHECK(replayed.spray_end_s() == direct.spray_end_s());
+    // Re-identification is a permutation and transfer moves what it takes: conserved to rounding.
+    CHECK(std::abs(replayed.liquid_held_kg() - replayed.liquid_sprayed_kg()) <=
+          1e-12 * replayed.liquid_sprayed_kg());
+    const auto liquid = replayed.liquid_kg();
+    CHECK(*std::min_element(liquid.begin(), liquid.end()) > 0.0);
+    // Samplers see the recorded positions: an experiment sample exists in every replayed frame.
+    CHECK(water_contents(replayed, SamplingMode::experiment).size() == 5);
+  }
+}
+
+TEST_CASE("a replay resumed from a checkpoint continues bit for bit", "[dem][replay][checkpoint]") {
+  const Scene s = replay_slice(LiquidModel::Transfer::per_step);
+  Simulation straight(s);
+  straight.settle();
+  const long per_revolution = std::lround(revolution_s(s) / straight.time_step().time_step_s);
+  straight.step(static_cast<long>(2.2 * per_revolution));  // inside the replay, mid-pass
+  REQUIRE(straight.replay_status().phase == Simulation::ReplayStatus::Phase::replaying);
+  const std::string path = "replay_checkpoint_test.bin";
+  straight.save_checkpoint(path);
+  straight.step(per_revolution);
+  Simulation resumed = Simulation::load_checkpoint(s, path);
+  resumed.step(per_revolution);
+  bool identical = resumed.time_s() == straight.time_s();
+  for (std::size_t i = 0; i < straight.size(); ++i)
+    identical = identical && resumed.liquid_kg()[i] == straight.liquid_kg()[i] &&
+                resumed.positions()[i] == straight.positions()[i];
+  CHECK(identical);
+  CHECK(resumed.replay_status().boundaries == straight.replay_status().boundaries);
+  std::remove(path.c_str());
+}
+
+TEST_CASE("re-identification is one-to-one, nearest first, within a size class",
+          "[dem][replay][match]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), jitter(-0.05f, 0.05f);
+  // A jittered lattice and the same points displaced by much less than their spacing (1).
+  std::vector<Eigen::Vector3f> to, from;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 4; ++k) to.emplace_back(i + jitter(rng), j + jitter(rng), k + 0.5f);
+  std::vector<int> order(to.size());
+  for (std::size_t i = 0; i < to.size(); ++i) order[i] = static_cast<int>(i);
+  std::shuffle(order.begin(), order.end(), rng);
+  for (int q : order) from.push_back(to[q] + Eigen::Vector3f(jitter(rng), jitter(rng), 0.0f));
+  std::vector<int> target;
+  const std::vector<int> one_class(to.size(), 0);
+  const double mean = match_nearest(from, to, one_class, 1.0, 0.0, target);
+  bool recovered = true;
+  for (std::size_t p = 0; p < from.size(); ++p) recovered = recovered && target[p] == order[p];
+  CHECK(recovered);
+  CHECK(mean < 0.1);
+
+  // Random clouds: always a permutation, and classes never mix.
+  std::vector<int> classes(to.size());
+  for (std::size_t i = 0; i < classes.size(); ++i) classes[i] = static_cast<int>(i % 3);
+  for (auto& x : from) x = Eigen::Vector3f(10 * unit(rng), 10 * unit(rng), 4 * unit(rng));
+  // One class list serves both sides, as in a replay (sources and targets are the same
+  // particles at two times).
+  match_nearest(from, to, classes, 1.0, 4.0, target);
+  std::vector<int> seen(to.size(), 0);
+  bool classes_kept = true;
+  for (std::size_t p = 0; p < from.size(); ++p) {
+    ++seen[target[p]];
+    classes_kept = classes_kept && classes[target[p]] == classes[p];
+  }
+  CHECK(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
+  CHECK(classes_kept);
+
+  // A periodic slice: z distances go to the nearest image.
+  const std::vector<Eigen::Vector3f> a{{0, 0, 0.1f}, {5, 0, 2.0f}}, b{{5, 0, 2.0f}, {0, 0, 3.9f}};
+  match_nearest(a, b, {0, 0}, 1.0, 4.0, target);
+  CHECK(target[0] == 1);
+  CHECK(target[1] == 0);
+}
+
+TEST_CASE("a replay scene needs mass_follows_liquid false", "[dem][replay][scene]") {
+  nlohmann::json j = nlohmann::json::parse(R"({
+    "drum": {"diameter": "6 cm", "length": "2 cm", "axial_boundary": "periodic"},
+    "speed": "20 rpm", "particles": {"diameter": "5 mm", "count": 50},
+    "material": {"density": "1500 kg/m^3", "shear_modulus": "2e6 Pa", "poisson_ratio": 0.25,
+                 "restitution": 0.5, "static_friction": 0.8, "rolling_friction": 0.1},
+    "spray": {"flow_rate": "1 L/h", "nozzles": [{"axial_position": "1 cm",
+              "wetted_spot_diameter": "2 cm"}]},
+    "liquid": {"pore_volume": "0.6 mL/g"},
+    "replay": {"record_revolutions": 2}})");
+  CHECK_THROWS_WITH(read_scene(j), Catch::Contains("replay") &&
+                                       Catch::Contains("mass_follows_liquid"));
+  j["liquid"]["mass_follows_liquid"] = false;
+  CHECK(read_scene(j).replay->record_revolutions == 2.0);
+  j["replay"]["record_revolutions"] = -1;
+  CHECK_THROWS_WITH(read_scene(j), Catch::Contains("record_revolutions"));
+}
