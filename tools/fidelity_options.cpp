@@ -56,10 +56,10 @@ Fidelity fidelity_from(const FidelityOptions& o) {
     f.extra_revolutions = o.extra_revolutions;
   }
   if (o.rayleigh_fraction) {
-    // The refusal bound itself is enforced where the time step is planned (dem::plan_time_step).
-    if (!(*o.rayleigh_fraction > 0))
+    if (!(*o.rayleigh_fraction > 0 && *o.rayleigh_fraction <= dem::max_rayleigh_fraction))
       throw InputError("--rayleigh-fraction = " + std::to_string(*o.rayleigh_fraction) +
-                       ": must be above 0");
+                       ": must be in (0, " + std::to_string(dem::max_rayleigh_fraction) +
+                       "], below the measured stability limits (README)");
     f.rayleigh_fraction = *o.rayleigh_fraction;
   }
   if (o.shear_modulus_scale) {

@@ -81,6 +81,7 @@ json analyse_scales(const std::vector<ScaleRuns>& scales) {
                       {"steps", sm["steps"]},
                       {"wall_time_s", sm["wall_time_s"]},
                       {"warnings", sm["warnings"]},
+                      {"replay", sm.value("replay", json())},
                       {"curve", {{"revolutions", c.revolutions}, {"rsd", c.rsd}}}});
     }
     j["runs"] = runs;
@@ -207,8 +208,14 @@ std::string verify_text(const json& r) {
   std::string t = "scaleup verify: " + r["inputs"]["input_file"].get<std::string>() + " (" +
                   r["inputs"]["mode"].get<std::string>() + ")\n";
   const json& f = r["fidelity"];
-  t += "geometry " + f["geometry"].get<std::string>() + ", particle size " +
-       r["particle_size"]["mode"].get<std::string>() + "\n";
+  t += "fidelity: geometry " + f["geometry"].get<std::string>() + " (width " +
+       shown(f["slice_width_factor"]) + " x spot), particle size " +
+       r["particle_size"]["mode"].get<std::string>() + ", time step " +
+       shown(f["rayleigh_fraction"]) + " x Rayleigh, shear modulus x " +
+       shown(f["shear_modulus_scale"]) + ", replay " +
+       (f["replay_revolutions"].is_number() ? shown(f["replay_revolutions"]) + " rev recorded"
+                                            : std::string("off")) +
+       "\n";
   if (!r["broken_groups"].empty()) t += "broken groups: " + r["broken_groups"].dump() + "\n";
   for (const json& s : r["scales"]) {
     const json& sc = s["scene"];

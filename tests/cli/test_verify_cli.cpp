@@ -217,6 +217,50 @@ TEST_CASE("verify refuses bad input with one line, exit 2 and nothing on stdout"
   CHECK(r.err.find("dem.particle.restitutoin") != std::string::npos);
 }
 
+TEST_CASE("verify records its fidelity knobs and replays the steady flow", "[verify][replay]") {
+  const fs::path d = fresh("verify_cli", "knobs");
+  const Run r = run_scaleup(with({"verify", lab, "--scale", "2", "--out", d.string(), "--json",
+                                  "--replay", "1", "--shear-modulus-scale", "0.5",
+                                  "--rayleigh-fraction", "0.3", "--extra-revolutions", "5"},
+                                 tiny));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const json report = json::parse(slurp(d / "report.json"));
+  const json& f = report["fidelity"];
+  CHECK(f["replay_revolutions"] == 1.0);
+  CHECK(f["shear_modulus_scale"] == 0.5);
+  CHECK(f["rayleigh_fraction"] == 0.3);
+  for (const json& s : report["scales"]) {
+    INFO(s["name"]);
+    CHECK(s["scene"]["mass_follows_liquid"] == false);
+    const json& replay = s["runs"][0]["replay"];
+    CHECK(replay["phase"] == "replaying");
+    CHECK(replay["boundaries"].get<int>() >= 1);
+  }
+  CHECK(slurp(d / "report.txt").find("replay 1 rev recorded") != std::string::npos);
+  // Softer contacts lengthen the step as G^-1/2 (Rayleigh time ~ sqrt(rho / G)): 0.3 / 0.2 x
+  // sqrt(2) times the default run's step.
+  const json plain = json::parse(slurp(replicated_run() / "report.json"));
+  for (int i = 0; i < 2; ++i)
+    CHECK(report["scales"][i]["scene"]["time_step_s"].get<double>() ==
+          Approx(1.5 * std::sqrt(2.0) *
+                 plain["scales"][i]["scene"]["time_step_s"].get<double>()).epsilon(1e-9));
+}
+
+TEST_CASE("verify refuses bad fidelity knobs by name", "[verify]") {
+  const std::vector<std::vector<std::string>> cases = {
+      {"--replay", "forever"}, {"--replay", "0"},  {"--shear-modulus-scale", "2"},
+      {"--shear-modulus-scale", "-1"}, {"--rayleigh-fraction", "0.9"},
+      {"--slice-width-factor", "0"}};
+  for (const auto& c : cases) {
+    const Run r = run_scaleup({"verify", lab, "--scale", "2", "--dry-run", c[0], c[1]});
+    INFO(c[0] + " " + c[1] + ": " + r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find(c[0].substr(2)) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+}
+
 TEST_CASE("verify --dry-run plans without running", "[verify]") {
   const Run r = run_scaleup({"verify", lab, "--scale", "2", "--dry-run"});
   INFO(r.err);
