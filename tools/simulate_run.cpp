@@ -102,7 +102,15 @@ Interval parse_interval(std::string_view option, const std::string& text) {
 
 long planned_steps(const dem::Scene& scene) {
   const double dt = dem::plan_time_step(scene).time_step_s;
-  return static_cast<long>(scene.settle_max_s / dt) + rotation_steps(scene, dt);
+  long rotation = rotation_steps(scene, dt);
+  if (scene.replay && scene.revolutions > 0) {
+    // Mechanics until the flow is steady (two revolutions at the earliest, max_wait at the
+    // latest: three is typical) and over the recording; replayed steps cost next to nothing.
+    const double direct = std::min(3.0, scene.replay->max_wait_revolutions) +
+                          scene.replay->record_revolutions;
+    rotation = std::min(rotation, static_cast<long>(rotation * direct / scene.revolutions));
+  }
+  return static_cast<long>(scene.settle_max_s / dt) + rotation;
 }
 
 namespace {
@@ -210,6 +218,8 @@ RunResult run_scene(const dem::Scene& scene, const RunOptions& options) {
       limit = std::min(limit, st.done + std::max(1L, static_cast<long>(left_s / dt)));
     }
     const long target = std::min({st.next_sample, st.next_dump, limit});
+    if (options.threads_wanted && options.threads_wanted->load() != sim.threads())
+      sim.set_threads(options.threads_wanted->load());
     t0 = Clock::now();
     sim.step(target - st.done);
     st.step_wall_s += seconds_since(t0);

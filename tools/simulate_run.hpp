@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -63,6 +64,9 @@ struct RunOptions {
   // depend on the wall clock; a resumed run then matches an uninterrupted one bit for bit.
   long fixed_chunk_steps = 0;
   CheckpointOptions checkpoint;
+  // When set, the run takes this many threads from its next chunk on (runs side by side pass
+  // their cores on as they finish; results do not depend on the thread count).
+  const std::atomic<int>* threads_wanted = nullptr;
 };
 
 struct TimeseriesRow {
@@ -94,6 +98,7 @@ RunResult run_scene(const dem::Scene& scene, const RunOptions& options);
 std::string timeseries_csv(const std::vector<TimeseriesRow>& rows);
 
 // The number of steps a run of the scene takes at most (settling for the whole of run.settle).
+// Steps the mechanics will take (settling included); with replay, those before the replay.
 long planned_steps(const dem::Scene& scene);
 
 // Throws std::runtime_error naming the first number in `value` that is not finite ("summary.json:

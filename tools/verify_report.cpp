@@ -190,8 +190,10 @@ void csv_files(const std::string& dir, const json& report, const std::vector<Sca
     std::string csv = "revolutions,rotation_time_s,rsd_mean,rsd_min,rsd_max\n";
     for (std::size_t g = 0; g < b["revolutions"].size(); ++g) {
       csv += fmt("%.9g", b["revolutions"][g].get<double>());
-      for (const char* key : {"rotation_time_s", "mean", "min", "max"})
-        csv += "," + fmt("%.9g", b[key][g].get<double>());
+      for (const char* key : {"rotation_time_s", "mean", "min", "max"}) {
+        csv += ',';
+        csv += fmt("%.9g", b[key][g].get<double>());
+      }
       csv += "\n";
     }
     write_file_atomically(dir + "/rsd_curves_" + s["name"].get<std::string>() + ".csv", csv);

@@ -99,13 +99,12 @@ RunPlan plan_runs(const std::vector<RunJob>& jobs, int cores) {
     plan.planned_particle_steps += steps;
     longest = std::max(longest, steps);
   }
-  // Threads of one run share its work with some loss; side by side runs lose nothing but wait
-  // for the longest of them.
+  // Threads of one run share its work with some loss; side by side runs lose nothing, and the
+  // longest takes over the cores of those that finish first (run_jobs).
   const double rate = particle_steps_per_core_second *
                       (plan.workers > 1 ? plan.workers : 0.7 * plan.threads_per_run + 0.3);
   plan.eta_s = std::max(plan.planned_particle_steps / rate,
-                        longest / particle_steps_per_core_second /
-                            (plan.workers > 1 ? 1.0 : 0.7 * plan.threads_per_run + 0.3));
+                        longest / particle_steps_per_core_second / (0.7 * plan.cores + 0.3));
   return plan;
 }
 
@@ -116,10 +115,16 @@ std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& 
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   BatchProgress progress(jobs.size());
+  // Side by side runs of unequal size (a lab slice and an eight times larger plant slice) would
+  // leave cores idle once the small ones finish: the last runs take over their cores.
+  std::atomic<int> threads_wanted{plan.threads_per_run};
+  std::atomic<int> running{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      ++running;
       RunOptions run;
       run.threads = plan.threads_per_run;
+      run.threads_wanted = &threads_wanted;
       run.sample_every = jobs[i].sample_every;
       run.fixed_chunk_steps = 50;
       run.checkpoint.path = jobs[i].checkpoint_prefix;
@@ -136,6 +141,9 @@ std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& 
         errors[i] = std::current_exception();
         failed.store(true);
       }
+      const int still = --running;
+      if (next.load() >= jobs.size() && still > 0)
+        threads_wanted.store(std::max(plan.threads_per_run, plan.cores / still));
     }
   };
   std::vector<std::thread> threads;
