@@ -21,6 +21,12 @@ namespace {
 
 using nlohmann::json;
 
+std::string num(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  return buffer;
+}
+
 struct SweepOptions {
   std::string lab_file, out_dir, settle = "1 s", particle_diameter;
   std::vector<double> rpm, diameter_ratios, scales{1.0, 2.0};
@@ -80,7 +86,7 @@ void run_froude(const SweepOptions& o) {
   const DrumSetting lab = read_lab(o, dem);
   if (o.rpm.empty()) throw InputError("--rpm: give the speeds, e.g. 1,5,10,15,20,25,50");
   for (double r : o.rpm)
-    if (!(r > 0)) throw InputError("--rpm: speeds must be above 0");
+    if (!(r > 0)) throw InputError("--rpm = " + num(r) + ": speeds must be above 0");
   const Fidelity f = fidelity_of(o);
   std::vector<Point> points;
   for (double r : o.rpm) {
@@ -144,9 +150,9 @@ void run_size(const SweepOptions& o) {
   const DrumSetting lab = read_lab(o, dem);
   if (o.diameter_ratios.empty()) throw InputError("--diameter-ratios: give D/d values");
   for (double r : o.diameter_ratios)
-    if (!(r >= 2)) throw InputError("--diameter-ratios: D/d must be at least 2");
+    if (!(r >= 2)) throw InputError("--diameter-ratios = " + num(r) + ": D/d must be at least 2");
   for (double n : o.scales)
-    if (!(n > 0)) throw InputError("--scales: scale factors must be above 0");
+    if (!(n > 0)) throw InputError("--scales = " + num(n) + ": scale factors must be above 0");
   std::vector<Point> points;
   for (double ratio : o.diameter_ratios)
     for (double n : o.scales) {

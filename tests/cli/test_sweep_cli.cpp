@@ -43,4 +43,46 @@ TEST_CASE("sweep froude fits RSD at end of spray against log10(Fr)", "[sweep]") 
   CHECK(paths == 2);  // the points and the fitted parabola
 }
 
+TEST_CASE("sweep size runs each D/d at each drum size", "[sweep]") {
+  const fs::path d = fresh("sweep_cli", "size");
+  const Run r = run_scaleup({"sweep", "size", std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json",
+                             "--diameter-ratios", "12,16", "--scales", "1,1.5", "--settle", "0.3 s",
+                             "--extra-revolutions", "0.5", "--out", d.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const json sweep = json::parse(slurp(d / "sweep.json"));
+  REQUIRE(sweep["points"].size() == 4);
+  for (const json& p : sweep["points"]) {
+    const double ratio = p["point"]["diameter_ratio"];
+    // Coarse-grained with the same D/d at each drum size (Sec. 5.2, Fig. 15).
+    CHECK(p["scene"]["diameter_to_particle"].get<double>() == Approx(ratio).epsilon(1e-9));
+    CHECK(p["curve"]["rsd"].size() > 10);
+    CHECK(p["rsd_at_end_of_spray"].is_number());
+  }
+  const std::string svg = slurp(d / "rsd_vs_size.svg");
+  std::size_t paths = 0;
+  for (std::size_t i = 0; (i = svg.find("<path", i)) != std::string::npos; ++i) ++paths;
+  CHECK(paths == 4);
+}
+
+TEST_CASE("sweep refuses bad input with one line naming the option", "[sweep]") {
+  const std::string lab = std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json";
+  const std::vector<std::vector<std::string>> cases = {
+      {"sweep", "froude", lab, "--rpm", "5,-1", "--out", "x"},
+      {"sweep", "froude", lab, "--out", "x"},
+      {"sweep", "size", lab, "--diameter-ratios", "1", "--out", "x"},
+      {"sweep", "size", lab, "--diameter-ratios", "12", "--scales", "0", "--out", "x"},
+      {"sweep", "froude", lab, "--rpm", "5", "--settle", "1 kg", "--out", "x"}};
+  const std::vector<std::string> names = {"--rpm", "--rpm", "--diameter-ratios", "--scales",
+                                          "--settle"};
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const Run r = run_scaleup(cases[k]);
+    INFO(names[k] + ": " + r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find(names[k]) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(!fs::exists("x/sweep.json"));
+  }
+}
+
 }  // namespace scaleup_sweep_cli

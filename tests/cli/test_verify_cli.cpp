@@ -247,6 +247,25 @@ TEST_CASE("verify records its fidelity knobs and replays the steady flow", "[ver
                  plain["scales"][i]["scene"]["time_step_s"].get<double>()).epsilon(1e-9));
 }
 
+TEST_CASE("verify --geometry full simulates the whole drum with end walls", "[verify]") {
+  const fs::path d = fresh("verify_cli", "full");
+  const Run r = run_scaleup({"verify", lab, "--scale", "2", "--geometry", "full",
+                             "--diameter-ratio", "10", "--settle", "0.3 s",
+                             "--extra-revolutions", "0.3", "--out", d.string(), "--json"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const json report = json::parse(slurp(d / "report.json"));
+  CHECK(report["fidelity"]["geometry"] == "full");
+  for (const json& s : report["scales"]) {
+    INFO(s["name"]);
+    CHECK(s["scene"]["axial_boundary"] == "walls");
+    CHECK(s["scene"]["load_fraction"] == 1.0);
+    // The whole drum's load and spray: the spray ends at the design's revolutions M Omega / Q.
+    CHECK(s["summary"]["spray_end_revolutions"].get<double>() ==
+          Approx(s["scene"]["spray_end_revolutions"].get<double>()).epsilon(0.02));
+  }
+}
+
 TEST_CASE("verify refuses bad fidelity knobs by name", "[verify]") {
   const std::vector<std::vector<std::string>> cases = {
       {"--replay", "forever"}, {"--replay", "0"},  {"--shear-modulus-scale", "2"},
