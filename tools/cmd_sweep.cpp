@@ -108,7 +108,8 @@ void run_froude(const SweepOptions& o) {
   plot.x_label = "Froude number Fr = Omega^2 D / (2 g) (-)";
   plot.y_label = "RSD at end of spray (-)";
   plot.log_x = true;
-  plot.series.push_back({"simulated", fr, at_end, std::nullopt, std::nullopt, "", false, true});
+  plot.series.push_back({"simulated", fr, at_end, std::nullopt, std::nullopt, "", false, true,
+                           true, {}});
   try {
     const rsd::FroudeFit fit = rsd::fit_rsd_against_log_froude(fr, at_end);
     json jf = {{"coefficients", fit.coefficients}, {"curvature_significant",
@@ -120,7 +121,7 @@ void run_froude(const SweepOptions& o) {
       plot.vlines.push_back({fit.optimum->froude, "optimal Fr", ""});
     }
     report::Series curve{"2nd-order fit in log10(Fr)", {}, {}, std::nullopt, std::nullopt, "",
-                         true, false};
+                         true, false, true, {}};
     const double lo = std::log10(*std::min_element(fr.begin(), fr.end()));
     const double hi = std::log10(*std::max_element(fr.begin(), fr.end()));
     for (int k = 0; k <= 50; ++k) {
@@ -174,7 +175,7 @@ void run_size(const SweepOptions& o) {
                   points[i].label["diameter_ratio"].get<double>(),
                   points[i].built.scene.drum_diameter_m);
     plot.series.push_back({label, c.revolutions, c.rsd, std::nullopt, std::nullopt, "",
-                           points[i].label["scale"].get<double>() != 1.0, false});
+                           points[i].label["scale"].get<double>() != 1.0, false, true, {}});
     rows.push_back({{"point", points[i].label}, {"scene", points[i].built.description},
                     {"rsd_at_end_of_spray", sm.value("rsd_at_end_of_spray", json())},
                     {"revolutions_to_rsd_0.1", sm.value("revolutions_to_rsd_0.1", json())},

@@ -1,12 +1,15 @@
-// Line plots for the reports (RSD against revolutions or time, RSD against Fr on a log axis) as
-// standalone SVG files: standard library only, rendered alike by browsers and rsvg-convert.
+// Line and scatter plots for the reports (RSD against revolutions or time, RSD against Fr on a log
+// axis, error against wall time) as standalone SVG files: standard library only, rendered alike
+// by browsers and rsvg-convert.
 //
 // What a reader (or a test) can rely on in the SVG:
 // - a 720 x 480 viewBox; text is XML-escaped; no NaN or infinity is ever written;
 // - each series is exactly ONE <path class="curve"> (gaps at non-finite points are breaks inside
 //   that path), and no other element of the file is a <path>, so curves can be counted as paths;
-// - bands are <polygon class="band">, markers <circle class="marker">, grid and axes <line> and
-//   <rect>; the reference lines are <line class="hline"> / <line class="vline">;
+// - a scatter series (line = false) still has its one path, with an empty d;
+// - bands are <polygon class="band">, markers <circle class="marker">, point labels
+//   <text class="point-label">, grid and axes <line> and <rect>; the reference lines are
+//   <line class="hline"> / <line class="vline">;
 // - tick labels are <text class="tick x"> / <text class="tick y"> with data-value="the number";
 // - a plot without a single finite point is still a valid SVG; it says "no data" and has no curve.
 #pragma once
@@ -24,6 +27,8 @@ struct Series {
   std::string colour;                                // CSS colour; empty: the next palette colour
   bool dashed = false;
   bool markers = false;
+  bool line = true;                       // false: a scatter (markers, and its path left empty)
+  std::vector<std::string> point_labels;  // text beside point k; empty or missing: none
 };
 
 // A labelled reference line across the plot, e.g. the RSD = 0.1 criterion of Section 4.1.
