@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   scaleup::cli::add_export_command(app);
   scaleup::cli::add_verify_command(app);
   scaleup::cli::add_sweep_command(app);
+  scaleup::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

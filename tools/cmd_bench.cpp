@@ -1,0 +1,195 @@
+// `scaleup bench fidelity [LAB.json] --out DIR`: the direct coupled run of a reduced lab slice and
+// its 2x plant as the reference (replicated for its noise floor), every fidelity knob at several
+// settings against it, and DIR/fidelity.json and fidelity.svg with the table and Pareto front.
+#include "commands.hpp"
+#include "fidelity_bench.hpp"
+#include "output_files.hpp"
+#include "verify_runs.hpp"
+
+#include "scaleup/scaling.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <numeric>
+#include <thread>
+
+namespace scaleup::cli {
+namespace {
+
+using nlohmann::json;
+
+struct BenchOptions {
+  std::string input_file, out_dir = "bench", settle;
+  double scale = 2.0;
+  int replicates = 3, cores = 0;
+  long seed = 1;
+  bool quick = false;
+};
+
+constexpr const char* full_input = "data/experiments/fidelity_reference_lab.json";
+constexpr const char* quick_input = "data/experiments/fidelity_quick_lab.json";
+
+struct Planned {
+  std::size_t setting;
+  int scale;
+  int replicate;  // -1: a knob run
+  BuiltScene built;
+};
+
+ScaleRun scale_run(const RunResult& r, const Planned& p) {
+  ScaleRun s;
+  s.curve = r.liquid.all;
+  s.wall_s = r.summary.value("wall_time_s", 0.0);
+  s.particles = p.built.scene.particle_count.value_or(0);
+  s.particle_steps = static_cast<double>(r.summary.value("steps", 0L)) *
+                     static_cast<double>(s.particles);
+  rsd::check_curve(s.curve, 2, "the RSD curve of " + p.built.description.dump());
+  return s;
+}
+
+void run_bench(BenchOptions o) {
+  const auto start = std::chrono::steady_clock::now();
+  if (o.replicates < 2)
+    throw InputError("--replicates = " + std::to_string(o.replicates) +
+                     ": must be at least 2 (the noise floor compares replicates)");
+  if (o.cores < 0) throw InputError("--cores = " + std::to_string(o.cores) + ": must be >= 0");
+  if (!(o.scale > 1))
+    throw InputError("--scale = " + std::to_string(o.scale) + ": the plant must be larger (> 1)");
+  if (o.out_dir.empty()) throw InputError("--out = \"\": give a directory");
+  if (o.input_file.empty()) o.input_file = o.quick ? quick_input : full_input;
+  if (o.settle.empty()) o.settle = o.quick ? "0.2 s" : "1 s";
+  const double settle = parse_quantity(json(o.settle), Dimension::time, "--settle");
+  if (!(settle > 0)) throw InputError("--settle = \"" + o.settle + "\": must be above 0");
+
+  json dem_block;
+  const json input = read_json_file(o.input_file);
+  const json lib_input = without_dem_block(input, dem_block);
+  const DemSettings settings = read_dem_settings(dem_block);
+  const DrumSetting lab = read_drum_setting(lib_input);
+  PlantRequest request;
+  request.scale = o.scale;
+  const DrumSetting plant = design_plant(lab, request).plant;
+
+  const std::vector<KnobSetting> knobs = knob_settings(direct_reference(settle), o.quick);
+  std::vector<Planned> planned;
+  const auto seed_of = [&](int k) { return static_cast<std::uint64_t>(o.seed + k); };
+  for (std::size_t i = 0; i < knobs.size(); ++i)
+    for (int s = 0; s < 2; ++s) {
+      const DrumSetting& drum = s == 0 ? lab : plant;
+      if (i == 0) {
+        for (int k = 0; k < o.replicates; ++k)
+          planned.push_back({i, s, k, build_scene(drum, knobs[i].fidelity, settings, seed_of(k))});
+      } else {
+        // A seed of its own, so that a knob run is as independent of the reference replicates
+        // as they are of each other (the noise floor is measured that way).
+        planned.push_back({i, s, -1, build_scene(drum, knobs[i].fidelity, settings,
+                                                 seed_of(o.replicates))});
+      }
+    }
+
+  std::vector<RunJob> jobs;
+  for (const Planned& p : planned) {
+    const KnobSetting& k = knobs[p.setting];
+    jobs.push_back({k.knob + " " + k.setting + " " + scale_names[p.scale], p.built.scene,
+                    Interval{Interval::Unit::revolutions,
+                             p.built.scene.revolutions / k.fidelity.samples_per_run},
+                    ""});
+  }
+  // Longest first, so that the last run to finish is a short one and no core idles long.
+  const int cores = o.cores > 0 ? o.cores
+                                : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const RunPlan unordered = plan_runs(jobs, cores);
+  std::vector<std::size_t> order(jobs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return unordered.particle_steps[a] > unordered.particle_steps[b];
+  });
+  std::vector<RunJob> sorted;
+  for (std::size_t j : order) sorted.push_back(jobs[j]);
+  const RunPlan plan = plan_runs(sorted, cores);
+  std::fprintf(stderr, "scaleup bench fidelity: %zu settings, %zu runs (%d at a time), %.3g "
+               "particle-steps planned, about %s\n", knobs.size(), jobs.size(), plan.workers,
+               plan.planned_particle_steps, duration_text(plan.eta_s).c_str());
+  make_directory(o.out_dir);
+  install_stop_handlers();
+  std::vector<RunResult> done;
+  try {
+    done = run_jobs(sorted, plan, {1e9, false});
+  } catch (const RunInterrupted&) {
+    std::fprintf(stderr, "scaleup: bench stopped by a signal; nothing written\n");
+    std::exit(130);
+  }
+
+  BenchInput in;
+  in.settings = knobs;
+  in.knobs.resize(knobs.size() - 1);
+  for (std::size_t n = 0; n < order.size(); ++n) {
+    const Planned& p = planned[order[n]];
+    const ScaleRun r = scale_run(done[n], p);
+    if (p.replicate >= 0) {
+      auto& reps = in.reference[p.scale];
+      if (reps.size() <= static_cast<std::size_t>(p.replicate)) reps.resize(p.replicate + 1);
+      reps[p.replicate] = r;
+    } else {
+      in.knobs[p.setting - 1][p.scale] = r;
+    }
+  }
+  json bench = analyse_bench(in);
+  json scenes;
+  for (const Planned& p : planned)
+    if (p.replicate == 0) scenes[scale_names[p.scale]] = p.built.description;
+  bench["reference"] = {{"input_file", o.input_file}, {"input", input}, {"scale", o.scale},
+                        {"fidelity", to_json(knobs[0].fidelity)}, {"scenes", scenes},
+                        {"dem", to_json(settings)},
+                        {"seeds", {{"replicates", {o.seed, o.seed + o.replicates - 1}},
+                                   {"knob_runs", o.seed + o.replicates}}}};
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  bench["timings"] = {{"total_wall_time_s", wall}, {"runs", jobs.size()},
+                      {"workers", plan.workers}, {"cores", cores},
+                      {"planned_particle_steps", plan.planned_particle_steps}};
+  bench["quick"] = o.quick;
+  bench["error_definition"] =
+      "max |dRSD|: the largest absolute difference of the RSD-against-revolutions curve from the "
+      "reference's mean curve over their common range (201 points); d rev to 0.1: the difference "
+      "in revolutions to RSD 0.1 (Sec. 4.1)";
+  bench["versions"] = {{"scaleup", SCALEUP_VERSION}};
+  require_finite(bench, "fidelity.json");
+  report::write_svg(o.out_dir + "/fidelity.svg", bench_plot(bench));
+  write_file_atomically(o.out_dir + "/fidelity.json", bench.dump(2) + "\n");
+  std::printf("%s", bench_table(bench).c_str());
+  std::printf("bench: %s on %d core(s); wrote %s/fidelity.json and fidelity.svg\n",
+              duration_text(wall).c_str(), cores, o.out_dir.c_str());
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks of the simulation itself");
+  bench->require_subcommand(1);
+  CLI::App* f = bench->add_subcommand(
+      "fidelity",
+      "Each fidelity knob of verify (softer contacts, time step, coarse-graining, slice width, "
+      "replay) at several settings against the direct coupled run of a reduced lab slice and its "
+      "plant: wall time, max |dRSD| at both scales, revolutions to RSD 0.1, the replicate noise "
+      "floor, the Pareto front and the default it recommends. Writes DIR/fidelity.json and "
+      "fidelity.svg. Exit codes: 0 done, 2 bad input, 3 a guard stopped a run, 130 stopped.");
+  f->add_option("LAB.json", o->input_file,
+                std::string("reference lab case (default ") + full_input + ", or " + quick_input +
+                    " with --quick)");
+  f->add_option("--out", o->out_dir, "output directory (default bench)")->type_name("DIR");
+  f->add_option("--replicates", o->replicates,
+                "reference runs per scale, for the noise floor (default 3; at least 2)");
+  f->add_flag("--quick", o->quick, "a tiny scene and three knob settings (the test suite's)");
+  f->add_option("--cores", o->cores, "cores to use (default: all)");
+  f->add_option("--scale", o->scale, "plant / lab diameter ratio (default 2)");
+  f->add_option("--seed", o->seed, "replicate k uses seed + k, knob runs seed + replicates");
+  f->add_option("--settle", o->settle, "longest settling (default 1 s; 0.2 s with --quick)");
+  f->callback([o] { run_bench(*o); });
+}
+
+}  // namespace scaleup::cli

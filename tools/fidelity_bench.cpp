@@ -1,0 +1,306 @@
+#include "fidelity_bench.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <span>
+
+namespace scaleup::cli {
+
+namespace {
+
+using nlohmann::json;
+
+KnobSetting vary(const Fidelity& reference, std::string knob, std::string setting,
+                 std::string option, void (*apply)(Fidelity&, double), double value) {
+  KnobSetting k{std::move(knob), std::move(setting), std::move(option), reference};
+  apply(k.fidelity, value);
+  return k;
+}
+
+std::string number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  return b;
+}
+
+rsd::Curve mean_curve(std::span<const rsd::Curve> replicates) {
+  if (replicates.size() == 1) return replicates[0];
+  const std::vector<double> grid = rsd::common_revolution_grid(replicates);
+  rsd::Curve c = rsd::resample(replicates[0], grid);
+  c.rsd = rsd::replicate_band(replicates, grid).mean;
+  return c;
+}
+
+double max_abs_difference(const rsd::Curve& a, const rsd::Curve& b) {
+  const std::array<rsd::Curve, 2> pair{a, b};
+  return rsd::compare_curves(pair).max_absolute;
+}
+
+std::optional<double> to_threshold(const rsd::Curve& c) {
+  const auto x = rsd::threshold_crossing(c);
+  return x ? std::optional<double>(x->revolutions) : std::nullopt;
+}
+
+json opt(const std::optional<double>& x) { return x ? json(*x) : json(); }
+
+// |a - b| where both crossed; where only one did the difference is unbounded, which is no
+// number but is not within any floor either.
+struct RevolutionDifference {
+  std::optional<double> value;
+  bool comparable = true;
+};
+RevolutionDifference revolution_difference(const std::optional<double>& a,
+                                           const std::optional<double>& b) {
+  if (a && b) return {std::abs(*a - *b), true};
+  return {std::nullopt, !a && !b};
+}
+
+json curve_json(const rsd::Curve& c) { return {{"revolutions", c.revolutions}, {"rsd", c.rsd}}; }
+
+}  // namespace
+
+Fidelity direct_reference(double settle_max_s) {
+  Fidelity f;
+  f.geometry = Geometry::slice;
+  f.slice_width_factor = 1.0;
+  f.particle_diameter_m.reset();
+  f.diameter_ratio.reset();
+  f.extra_revolutions.reset();
+  f.rayleigh_fraction = 0.2;
+  f.shear_modulus_scale = 1.0;
+  f.replay_revolutions.reset();
+  f.settle_max_s = settle_max_s;
+  f.samples_per_run = 100;
+  return f;
+}
+
+std::vector<KnobSetting> knob_settings(const Fidelity& ref, bool quick) {
+  std::vector<KnobSetting> out{{"reference", "direct", "", ref}};
+  const auto shear = [](Fidelity& f, double x) { f.shear_modulus_scale = x; };
+  const auto rayleigh = [](Fidelity& f, double x) { f.rayleigh_fraction = x; };
+  const auto diameter = [](Fidelity& f, double x) { f.particle_diameter_m = x; };
+  const auto ratio = [](Fidelity& f, double x) { f.diameter_ratio = x; };
+  const auto width = [](Fidelity& f, double x) { f.slice_width_factor = x; };
+  const auto replay = [](Fidelity& f, double x) { f.replay_revolutions = x; };
+  const auto add = [&](const char* knob, const char* option, void (*apply)(Fidelity&, double),
+                       std::initializer_list<double> values, double unit, const char* suffix) {
+    for (double v : values)
+      out.push_back(vary(ref, knob, number(v) + suffix, option, apply, v * unit));
+  };
+  if (quick) {
+    // 7 mm for the quick scene's 6 mm: coarser leaves its lab slice below 20 spheres.
+    add("shear_modulus_scale", "--shear-modulus-scale", shear, {0.25}, 1, "");
+    add("rayleigh_fraction", "--rayleigh-fraction", rayleigh, {0.5}, 1, "");
+    add("particle_diameter", "--particle-diameter", diameter, {7}, 1e-3, " mm");
+    return out;
+  }
+  add("shear_modulus_scale", "--shear-modulus-scale", shear, {0.25, 0.1}, 1, "");
+  add("rayleigh_fraction", "--rayleigh-fraction", rayleigh, {0.35, 0.5}, 1, "");
+  // Same d at both scales (11, 12 mm for the 10 mm reference), and the lab's own D/d = 10 kept
+  // at the plant (the lab stays real, the plant is coarse-grained 2x); 14 mm would leave the
+  // reference's lab slice below the 20 spheres an RSD needs.
+  add("particle_diameter", "--particle-diameter", diameter, {11, 12}, 1e-3, " mm");
+  add("diameter_ratio", "--diameter-ratio", ratio, {10}, 1, "");
+  add("slice_width_factor", "--slice-width-factor", width, {0.5, 2}, 1, "");
+  add("replay_revolutions", "--replay", replay, {1, 2, 4}, 1, "");
+  return out;
+}
+
+json analyse_bench(const BenchInput& in) {
+  const std::size_t replicates = in.reference[0].size();
+  std::array<rsd::Curve, 2> ref_mean;
+  std::array<std::optional<double>, 2> ref_cross;
+  json floor = {{"replicates", replicates},
+                {"rule", "the largest max |dRSD| (and |d revolutions to RSD 0.1|) of one "
+                         "reference replicate from the mean of the others: what an independent "
+                         "run of the reference itself differs by. Knob runs use a seed no "
+                         "replicate uses, so they are compared on the same footing."}};
+  for (int s = 0; s < 2; ++s) {
+    std::vector<rsd::Curve> curves;
+    for (const ScaleRun& r : in.reference[s]) curves.push_back(r.curve);
+    ref_mean[s] = mean_curve(curves);
+    ref_cross[s] = to_threshold(ref_mean[s]);
+    double worst = 0;
+    std::optional<double> worst_rev;
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      std::vector<rsd::Curve> others;
+      for (std::size_t m = 0; m < curves.size(); ++m)
+        if (m != k) others.push_back(curves[m]);
+      const rsd::Curve rest = mean_curve(others);
+      worst = std::max(worst, max_abs_difference(curves[k], rest));
+      const RevolutionDifference d = revolution_difference(to_threshold(curves[k]),
+                                                           to_threshold(rest));
+      if (d.value) worst_rev = std::max(worst_rev.value_or(0.0), *d.value);
+    }
+    floor["max_abs_drsd"][scale_names[s]] = worst;
+    floor["d_revolutions_to_rsd_0.1"][scale_names[s]] = opt(worst_rev);
+  }
+
+  double ref_wall = 0, ref_steps = 0;
+  for (std::size_t k = 0; k < replicates; ++k)
+    for (int s = 0; s < 2; ++s)
+      ref_wall += in.reference[s][k].wall_s, ref_steps += in.reference[s][k].particle_steps;
+  ref_wall /= static_cast<double>(replicates);
+  ref_steps /= static_cast<double>(replicates);
+
+  json rows = json::array();
+  for (std::size_t i = 0; i < in.settings.size(); ++i) {
+    const KnobSetting& k = in.settings[i];
+    json row = {{"knob", k.knob}, {"setting", k.setting}, {"option", k.option},
+                {"fidelity", to_json(k.fidelity)}};
+    double wall = ref_wall, steps = ref_steps, error = 0;
+    bool within = true;
+    for (int s = 0; s < 2; ++s) {
+      const char* name = scale_names[s];
+      const rsd::Curve& c = i == 0 ? ref_mean[s] : in.knobs[i - 1][s].curve;
+      const double e = i == 0 ? 0.0 : max_abs_difference(c, ref_mean[s]);
+      const std::optional<double> cross = to_threshold(c);
+      const RevolutionDifference d = revolution_difference(cross, ref_cross[s]);
+      const json& rev_floor = floor["d_revolutions_to_rsd_0.1"][name];
+      within = within && e <= floor["max_abs_drsd"][name].get<double>() && d.comparable &&
+               (!d.value || rev_floor.is_null() || *d.value <= rev_floor.get<double>());
+      error = std::max(error, e);
+      row["max_abs_drsd"][name] = e;
+      row["revolutions_to_rsd_0.1"][name] = opt(cross);
+      row["d_revolutions_to_rsd_0.1"][name] = opt(d.value);
+      row["curves"][name] = curve_json(c);
+      row["particles"][name] = i == 0 ? in.reference[s][0].particles : in.knobs[i - 1][s].particles;
+      if (i > 0) row["wall_time_s_by_scale"][name] = in.knobs[i - 1][s].wall_s;
+    }
+    if (i > 0) {
+      wall = steps = 0;
+      for (int s = 0; s < 2; ++s)
+        wall += in.knobs[i - 1][s].wall_s, steps += in.knobs[i - 1][s].particle_steps;
+    }
+    row["wall_time_s"] = wall;
+    row["speed_up"] = wall > 0 ? ref_wall / wall : 0.0;
+    row["particle_steps"] = steps;
+    row["work_speed_up"] = steps > 0 ? ref_steps / steps : 0.0;
+    row["error"] = error;
+    row["within_noise_floor"] = within;
+    rows.push_back(row);
+  }
+
+  // Non-dominated in (wall time, error): nothing else is both as fast and as accurate.
+  json front = json::array();
+  std::optional<std::size_t> pick;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double wi = rows[i]["wall_time_s"], ei = rows[i]["error"];
+    bool dominated = false;
+    for (std::size_t j = 0; j < rows.size() && !dominated; ++j) {
+      const double wj = rows[j]["wall_time_s"], ej = rows[j]["error"];
+      dominated = j != i && wj <= wi && ej <= ei && (wj < wi || ej < ei);
+    }
+    rows[i]["pareto_front"] = !dominated;
+    if (dominated) continue;
+    front.push_back(i);
+    if (rows[i]["within_noise_floor"].get<bool>() &&
+        (!pick || wi < rows[*pick]["wall_time_s"].get<double>()))
+      pick = i;
+  }
+  std::sort(front.begin(), front.end(), [&](const json& a, const json& b) {
+    return rows[a.get<std::size_t>()]["wall_time_s"].get<double>() <
+           rows[b.get<std::size_t>()]["wall_time_s"].get<double>();
+  });
+  const json& chosen = rows[*pick];  // the reference is always within its own floor
+  json recommended = {
+      {"row", *pick}, {"knob", chosen["knob"]}, {"setting", chosen["setting"]},
+      {"verify_options", chosen["option"].get<std::string>().empty()
+                             ? json("")
+                             : json(chosen["option"].get<std::string>() + " " +
+                                    chosen["setting"].get<std::string>())},
+      {"speed_up", chosen["speed_up"]},
+      {"rule", "the fastest point of the Pareto front whose errors at both scales are within the "
+               "replicate noise floor"}};
+  return {{"noise_floor", floor}, {"rows", rows}, {"pareto_front", front},
+          {"recommended", recommended}};
+}
+
+std::string bench_table(const json& b) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-20s %-9s %9s %8s %10s %10s %12s %7s %5s\n", "knob",
+                "setting", "wall s", "speed-up", "|dRSD| lab", "plant", "d rev to 0.1",
+                "floor?", "front");
+  out += line;
+  for (const json& r : b["rows"]) {
+    const json& dr = r["d_revolutions_to_rsd_0.1"];
+    std::string rev = "n/a";
+    if (dr["lab"].is_number() || dr["plant"].is_number()) {
+      double worst = 0;
+      for (const char* s : scale_names)
+        if (dr[s].is_number()) worst = std::max(worst, dr[s].get<double>());
+      rev = number(std::round(worst * 10) / 10);
+      if (dr["lab"].is_null() != dr["plant"].is_null()) rev += "*";
+    }
+    std::snprintf(line, sizeof line, "%-20s %-9s %9.1f %8.2f %10.4f %10.4f %12s %7s %5s\n",
+                  r["knob"].get<std::string>().c_str(), r["setting"].get<std::string>().c_str(),
+                  r["wall_time_s"].get<double>(), r["speed_up"].get<double>(),
+                  r["max_abs_drsd"]["lab"].get<double>(), r["max_abs_drsd"]["plant"].get<double>(),
+                  rev.c_str(), r["within_noise_floor"].get<bool>() ? "within" : "above",
+                  r["pareto_front"].get<bool>() ? "*" : "");
+    out += line;
+  }
+  const json& f = b["noise_floor"];
+  const auto rev_floor = [&](const char* s) {
+    return f["d_revolutions_to_rsd_0.1"][s].is_number()
+               ? number(f["d_revolutions_to_rsd_0.1"][s].get<double>()) : std::string("n/a");
+  };
+  std::snprintf(line, sizeof line,
+                "noise floor (%zu replicates): |dRSD| lab %.4f, plant %.4f; d rev to 0.1 lab "
+                "%s, plant %s\n",
+                f["replicates"].get<std::size_t>(), f["max_abs_drsd"]["lab"].get<double>(),
+                f["max_abs_drsd"]["plant"].get<double>(), rev_floor("lab").c_str(),
+                rev_floor("plant").c_str());
+  out += line;
+  out += "(d rev: the larger of lab and plant; * where only one scale's curve and the "
+         "reference's both reach 0.1)\n";
+  const json& rec = b["recommended"];
+  out += "recommended default for verify: " + rec["knob"].get<std::string>() + " " +
+         rec["setting"].get<std::string>() +
+         (rec["verify_options"].get<std::string>().empty()
+              ? std::string(" (no option)")
+              : " (" + rec["verify_options"].get<std::string>() + ")") +
+         "\n";
+  return out;
+}
+
+report::Plot bench_plot(const json& b) {
+  report::Plot p;
+  p.title = "Fidelity knobs: wall time against error from the direct run";
+  p.x_label = "Wall time, lab + plant run (s)";
+  p.y_label = "max |dRSD| from the reference, worse scale (-)";
+  p.log_x = true;
+  std::vector<std::string> knobs;
+  for (const json& r : b["rows"])
+    if (std::find(knobs.begin(), knobs.end(), r["knob"]) == knobs.end()) knobs.push_back(r["knob"]);
+  for (const std::string& k : knobs) {
+    report::Series s;
+    s.label = k == "reference" ? "reference (direct)" : k;
+    s.markers = true;
+    s.line = false;
+    for (const json& r : b["rows"])
+      if (r["knob"] == k) {
+        s.x.push_back(r["wall_time_s"]), s.y.push_back(r["error"]);
+        s.point_labels.push_back(k == "reference" ? "" : r["setting"].get<std::string>());
+      }
+    p.series.push_back(s);
+  }
+  report::Series front;
+  front.label = "Pareto front";
+  front.colour = "#666666";
+  front.dashed = true;
+  for (const json& i : b["pareto_front"]) {
+    const json& r = b["rows"][i.get<std::size_t>()];
+    front.x.push_back(r["wall_time_s"]), front.y.push_back(r["error"]);
+  }
+  p.series.push_back(front);
+  // A point is within the floor when each scale's error is within that scale's floor.
+  const json& f = b["noise_floor"]["max_abs_drsd"];
+  p.hlines.push_back({f["lab"].get<double>(), "lab replicate noise floor", "#CC0000"});
+  p.hlines.push_back({f["plant"].get<double>(), "plant replicate noise floor", "#7B3294"});
+  return p;
+}
+
+}  // namespace scaleup::cli

@@ -1,0 +1,63 @@
+// `scaleup bench fidelity` (issue 6): what each fidelity knob costs in accuracy against the direct
+// coupled run, so that verify's default can be chosen from measured numbers rather than guessed.
+#pragma once
+
+#include "scene_builder.hpp"
+#include "simulate_run.hpp"
+#include "svg_plot.hpp"
+
+#include "scaleup/rsd.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace scaleup::cli {
+
+// One knob at one setting, every other field of the Fidelity as in the reference.
+struct KnobSetting {
+  std::string knob;     // the Fidelity field, or "reference"
+  std::string setting;  // as the verify option takes it
+  std::string option;   // the verify option that gives it ("" for the reference)
+  Fidelity fidelity;
+};
+
+// The direct coupled run spelled out field by field, so that a later change of verify's defaults
+// does not move the reference along with it.
+Fidelity direct_reference(double settle_max_s);
+
+// The reference first, then each knob at several settings; `quick` keeps a few cheap ones.
+std::vector<KnobSetting> knob_settings(const Fidelity& reference, bool quick);
+
+// What one run of one scale gives the bench.
+struct ScaleRun {
+  rsd::Curve curve;
+  double wall_s = 0;
+  double particle_steps = 0;
+  long particles = 0;
+};
+
+inline constexpr std::array<const char*, 2> scale_names{"lab", "plant"};
+
+struct BenchInput {
+  std::vector<KnobSetting> settings;  // settings[0] is the reference
+  // reference[s][k]: replicate k of scale s; knobs[i][s]: settings[i + 1] at scale s.
+  std::array<std::vector<ScaleRun>, 2> reference;
+  std::vector<std::array<ScaleRun, 2>> knobs;
+};
+
+// Errors against the reference's mean curve, the replicate noise floor, the Pareto front of wall
+// time against error and the recommended default: the whole of fidelity.json but its inputs.
+nlohmann::json analyse_bench(const BenchInput& input);
+
+// The table printed on stdout.
+std::string bench_table(const nlohmann::json& bench);
+
+// Wall time (log axis) against the larger of the lab and plant errors, the noise floor as a line,
+// the front joined.
+report::Plot bench_plot(const nlohmann::json& bench);
+
+}  // namespace scaleup::cli
