@@ -18,7 +18,8 @@ void add_fidelity_options(CLI::App* cmd, FidelityOptions& o) {
                   "revolutions after the end of spray (default 10 % of the spray revolutions)");
   cmd->add_option("--settle", o.settle, "longest settling before rotation (default 1 s)");
   cmd->add_option("--rayleigh-fraction", o.rayleigh_fraction,
-                  "time step / Rayleigh time (default 0.2; at most 0.5)");
+                  "time step / Rayleigh time (default 0.35, chosen by `bench fidelity`; at most "
+                  "0.5; 0.2 is the direct run)");
   cmd->add_option("--shear-modulus-scale", o.shear_modulus_scale,
                   "softer contacts: G of particles and walls times this (0, 1]; dt grows as "
                   "G^-1/2 (default 1)");

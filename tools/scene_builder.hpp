@@ -23,7 +23,9 @@ struct Fidelity {
   std::optional<double> particle_diameter_m;  // the same coarse-grained d at every scale
   std::optional<double> diameter_ratio;       // D/d kept equal across scales instead
   std::optional<double> extra_revolutions;    // after the end of spray; default 10 % of it
-  double rayleigh_fraction = 0.2;             // time step / Rayleigh time
+  // Time step / Rayleigh time. 0.35: the fastest setting of bench/fidelity.json's Pareto front
+  // within the direct run's replicate noise at both scales (1.75x fewer steps than 0.2).
+  double rayleigh_fraction = 0.35;
   double shear_modulus_scale = 1.0;           // softer contacts: G x this, dt ~ G^-1/2
   std::optional<double> replay_revolutions;   // record K revolutions of steady flow, replay
   double settle_max_s = 1.0;
