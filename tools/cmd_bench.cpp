@@ -44,8 +44,18 @@ ScaleRun scale_run(const RunResult& r, const Planned& p) {
   s.curve = r.liquid.all;
   s.wall_s = r.summary.value("wall_time_s", 0.0);
   s.particles = p.built.scene.particle_count.value_or(0);
-  s.particle_steps = static_cast<double>(r.summary.value("steps", 0L)) *
-                     static_cast<double>(s.particles);
+  // Mechanics only: replayed steps cost next to nothing (bench_replay: ~5000x less).
+  double steps = r.summary.value("steps", 0L);
+  const json& replay = r.summary.value("replay", json());
+  if (replay.is_object() && replay["phase"] == "replaying") {
+    const double revolutions = r.summary["revolutions"];
+    const double rotation = r.summary["rotation_steps"];
+    steps = r.summary["settle_steps"].get<double>() +
+            rotation * replay["replay_start_revolutions"].get<double>() / revolutions;
+  }
+  s.particle_steps = steps * static_cast<double>(s.particles);
+  if (r.summary.contains("spray_end_revolutions") && r.summary["spray_end_revolutions"].is_number())
+    s.spray_end_revolutions = r.summary["spray_end_revolutions"].get<double>();
   rsd::check_curve(s.curve, 2, "the RSD curve of " + p.built.description.dump());
   return s;
 }

@@ -1,5 +1,7 @@
 #include "fidelity_bench.hpp"
 
+#include "fidelity_options.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +32,20 @@ rsd::Curve mean_curve(std::span<const rsd::Curve> replicates) {
   rsd::Curve c = rsd::resample(replicates[0], grid);
   c.rsd = rsd::replicate_band(replicates, grid).mean;
   return c;
+}
+
+// The first tenth of the spray is left out of every comparison: there the RSD says which few
+// particles the first droplets hit (it starts near sqrt(N)), not how the bed mixes, and one
+// seed's spike would set the floor for the whole curve.
+rsd::Curve from_revolution(const rsd::Curve& c, double start) {
+  rsd::Curve out;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (c.revolutions[i] >= start) {
+      out.revolutions.push_back(c.revolutions[i]);
+      out.time_s.push_back(c.time_s.empty() ? 0.0 : c.time_s[i]);
+      out.rsd.push_back(c.rsd[i]);
+    }
+  return out.size() >= 2 ? out : c;
 }
 
 double max_abs_difference(const rsd::Curve& a, const rsd::Curve& b) {
@@ -75,6 +91,15 @@ Fidelity direct_reference(double settle_max_s) {
   return f;
 }
 
+// verify's own default, all its knobs together: the row the README's choice rests on.
+KnobSetting verify_default(const Fidelity& ref) {
+  Fidelity f = fidelity_from(FidelityOptions{});
+  f.settle_max_s = ref.settle_max_s;
+  const std::string replay = f.replay_revolutions ? number(*f.replay_revolutions) : "off";
+  return {"verify default", "replay " + replay + ", dt " + number(f.rayleigh_fraction) + " T_R",
+          "", f};
+}
+
 std::vector<KnobSetting> knob_settings(const Fidelity& ref, bool quick) {
   std::vector<KnobSetting> out{{"reference", "direct", "", ref}};
   const auto shear = [](Fidelity& f, double x) { f.shear_modulus_scale = x; };
@@ -93,6 +118,7 @@ std::vector<KnobSetting> knob_settings(const Fidelity& ref, bool quick) {
     add("shear_modulus_scale", "--shear-modulus-scale", shear, {0.25}, 1, "");
     add("rayleigh_fraction", "--rayleigh-fraction", rayleigh, {0.5}, 1, "");
     add("particle_diameter", "--particle-diameter", diameter, {7}, 1e-3, " mm");
+    out.push_back(verify_default(ref));
     return out;
   }
   add("shear_modulus_scale", "--shear-modulus-scale", shear, {0.25, 0.1}, 1, "");
@@ -104,10 +130,12 @@ std::vector<KnobSetting> knob_settings(const Fidelity& ref, bool quick) {
   add("diameter_ratio", "--diameter-ratio", ratio, {10}, 1, "");
   add("slice_width_factor", "--slice-width-factor", width, {0.5, 2}, 1, "");
   add("replay_revolutions", "--replay", replay, {1, 2, 4}, 1, "");
+  out.push_back(verify_default(ref));
   return out;
 }
 
 json analyse_bench(const BenchInput& in) {
+  constexpr double absolute_tolerance = 0.02;
   const std::size_t replicates = in.reference[0].size();
   std::array<rsd::Curve, 2> ref_mean;
   std::array<std::optional<double>, 2> ref_cross;
@@ -116,9 +144,15 @@ json analyse_bench(const BenchInput& in) {
                          "reference replicate from the mean of the others: what an independent "
                          "run of the reference itself differs by. Knob runs use a seed no "
                          "replicate uses, so they are compared on the same footing."}};
+  std::array<double, 2> start{0, 0};
   for (int s = 0; s < 2; ++s) {
+    double spray_end = 0;
+    for (const ScaleRun& r : in.reference[s])
+      spray_end += r.spray_end_revolutions.value_or(r.curve.revolutions.back());
+    start[s] = 0.1 * spray_end / static_cast<double>(in.reference[s].size());
+    floor["compared_from_revolution"][scale_names[s]] = start[s];
     std::vector<rsd::Curve> curves;
-    for (const ScaleRun& r : in.reference[s]) curves.push_back(r.curve);
+    for (const ScaleRun& r : in.reference[s]) curves.push_back(from_revolution(r.curve, start[s]));
     ref_mean[s] = mean_curve(curves);
     ref_cross[s] = to_threshold(ref_mean[s]);
     double worst = 0;
@@ -153,12 +187,16 @@ json analyse_bench(const BenchInput& in) {
     bool within = true;
     for (int s = 0; s < 2; ++s) {
       const char* name = scale_names[s];
-      const rsd::Curve& c = i == 0 ? ref_mean[s] : in.knobs[i - 1][s].curve;
+      const rsd::Curve c =
+          i == 0 ? ref_mean[s] : from_revolution(in.knobs[i - 1][s].curve, start[s]);
       const double e = i == 0 ? 0.0 : max_abs_difference(c, ref_mean[s]);
       const std::optional<double> cross = to_threshold(c);
       const RevolutionDifference d = revolution_difference(cross, ref_cross[s]);
       const json& rev_floor = floor["d_revolutions_to_rsd_0.1"][name];
-      within = within && e <= floor["max_abs_drsd"][name].get<double>() && d.comparable &&
+      // Issue 6: at most 0.02 in RSD, or within the replicate noise where that is larger.
+      const double tolerance = std::max(absolute_tolerance, floor["max_abs_drsd"][name].get<double>());
+      row["tolerance"][name] = tolerance;
+      within = within && e <= tolerance && d.comparable &&
                (!d.value || rev_floor.is_null() || *d.value <= rev_floor.get<double>());
       error = std::max(error, e);
       row["max_abs_drsd"][name] = e;
@@ -211,8 +249,9 @@ json analyse_bench(const BenchInput& in) {
                              : json(chosen["option"].get<std::string>() + " " +
                                     chosen["setting"].get<std::string>())},
       {"speed_up", chosen["speed_up"]},
-      {"rule", "the fastest point of the Pareto front whose errors at both scales are within the "
-               "replicate noise floor"}};
+      {"rule", "the fastest point of the Pareto front whose errors at both scales are within "
+               "max(0.02, the replicate noise floor), and within the floor in revolutions to "
+               "RSD 0.1"}};
   return {{"noise_floor", floor}, {"rows", rows}, {"pareto_front", front},
           {"recommended", recommended}};
 }

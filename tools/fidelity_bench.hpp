@@ -35,6 +35,7 @@ std::vector<KnobSetting> knob_settings(const Fidelity& reference, bool quick);
 // What one run of one scale gives the bench.
 struct ScaleRun {
   rsd::Curve curve;
+  std::optional<double> spray_end_revolutions;
   double wall_s = 0;
   double particle_steps = 0;
   long particles = 0;

@@ -179,7 +179,8 @@ RunResult finish_run(const dem::Scene& scene, const RunOptions& options, dem::Si
                             "flow; observables of those revolutions are the recording's"}};
     if (r.phase != Phase::replaying)
       warnings.push_back(std::string("replay: the run ended while ") + phase +
-                         ", so every step was simulated directly");
+                         " (it was shorter than the wait for steady flow and the recording), so "
+                         "every step was simulated directly");
     else if (!r.steady_detected)
       warnings.push_back("replay: the flow was not steady by max_wait_revolutions (" +
                          num(scene.replay->max_wait_revolutions) + "); recorded from there");

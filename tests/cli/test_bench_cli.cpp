@@ -47,7 +47,8 @@ TEST_CASE("bench fidelity --quick writes the table, fidelity.json and fidelity.s
     CHECK(j["reference"]["scenes"][s]["particles"].get<long>() >= 20);
   }
   const json& rows = j["rows"];
-  REQUIRE(rows.size() == 4);  // the reference and three knob settings
+  REQUIRE(rows.size() == 5);  // the reference, three knob settings and verify's default
+  CHECK(rows[4]["knob"] == "verify default");
   for (const json& r : rows) {
     INFO(r["knob"]);
     for (const char* key : {"knob", "setting", "option", "fidelity", "wall_time_s", "speed_up",
@@ -87,9 +88,10 @@ TEST_CASE("bench fidelity's plot is a scatter with the floor and the front", "[b
   namespace svg = scaleup::testing::svg;
   const std::string text = slurp(quick_bench().dir / "fidelity.svg");
   const std::vector<svg::Element> doc = svg::parse(text);
-  // One scatter per knob (reference, shear, Rayleigh, diameter) and the front's line.
-  CHECK(svg::with(doc, "path", "curve").size() == 5);
-  CHECK(svg::with(doc, "circle", "marker").size() == 4);
+  // One scatter per knob (reference, shear, Rayleigh, diameter, verify's default) and the
+  // front's line.
+  CHECK(svg::with(doc, "path", "curve").size() == 6);
+  CHECK(svg::with(doc, "circle", "marker").size() == 5);
   CHECK(svg::with(doc, "line", "hline").size() == 2);  // one floor per scale
   CHECK(text.find("plant replicate noise floor") != std::string::npos);
   CHECK(text.find("Pareto front") != std::string::npos);

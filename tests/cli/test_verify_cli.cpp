@@ -238,12 +238,13 @@ TEST_CASE("verify records its fidelity knobs and replays the steady flow", "[ver
     CHECK(replay["boundaries"].get<int>() >= 1);
   }
   CHECK(slurp(d / "report.txt").find("replay 1 rev recorded") != std::string::npos);
-  // Softer contacts lengthen the step as G^-1/2 (Rayleigh time ~ sqrt(rho / G)): 0.3 / 0.2 x
-  // sqrt(2) times the default run's step.
+  // Softer contacts lengthen the step as G^-1/2 (Rayleigh time ~ sqrt(rho / G)): 0.3 / (the
+  // default fraction) x sqrt(2) times the default run's step.
   const json plain = json::parse(slurp(replicated_run() / "report.json"));
+  const double fraction = plain["fidelity"]["rayleigh_fraction"];
   for (int i = 0; i < 2; ++i)
     CHECK(report["scales"][i]["scene"]["time_step_s"].get<double>() ==
-          Approx(1.5 * std::sqrt(2.0) *
+          Approx(0.3 / fraction * std::sqrt(2.0) *
                  plain["scales"][i]["scene"]["time_step_s"].get<double>()).epsilon(1e-9));
 }
 
