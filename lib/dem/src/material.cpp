@@ -2,6 +2,7 @@
 #include "scaleup/dem.hpp"
 #include "scaleup/scaling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -37,6 +38,17 @@ double hertz_contact_time_s(double reduced_mass_kg, double reduced_radius_m,
   return 2.868 * std::pow(ratio, 0.2);
 }
 
+double max_rayleigh_fraction_for(double restitution) {
+  // Damping ratio of the contact law's normal damping (contact_law.hpp): sqrt(5/6) |beta|.
+  const auto g = [](double e) {
+    const double l = std::log(std::min(e, 1.0));
+    const double z = std::sqrt(5.0 / 6.0) * std::abs(l) / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
+    return std::sqrt(1.0 + z * z) - z;
+  };
+  if (!(restitution < 0.5)) return max_rayleigh_fraction;
+  return max_rayleigh_fraction * std::pow(g(restitution) / g(0.5), 2.0);
+}
+
 TimeStepPlan plan_time_step(const Scene& scene) {
   TimeStepPlan plan{};
   const double r_min = 0.5 * scene.particle_size.min_m();
@@ -44,11 +56,15 @@ TimeStepPlan plan_time_step(const Scene& scene) {
   plan.time_step_s = scene.time_step_s ? *scene.time_step_s
                                        : scene.rayleigh_fraction * plan.rayleigh_time_s;
   plan.rayleigh_fraction = plan.time_step_s / plan.rayleigh_time_s;
-  if (scene.enforce_time_step_bound && plan.rayleigh_fraction > max_rayleigh_fraction) {
+  const double restitution = std::min(scene.particle.restitution, scene.wall.restitution);
+  const double bound = max_rayleigh_fraction_for(restitution);
+  if (scene.enforce_time_step_bound && plan.rayleigh_fraction > bound) {
     std::ostringstream msg;
     msg << (scene.time_step_s ? "time_step.seconds = " : "time_step.rayleigh_fraction: step = ") << plan.time_step_s << " s is " << plan.rayleigh_fraction
         << " x the Rayleigh time " << plan.rayleigh_time_s << " s; the stable bound is "
-        << max_rayleigh_fraction << " x (measured: see README, Stability)";
+        << bound << " x";
+    if (restitution < 0.5) msg << " at restitution " << restitution << " (strong damping lowers it)";
+    msg << " (measured: see README, Stability)";
     throw InputError(msg.str());
   }
   // The hardest impact a drum produces: a particle thrown off at the wall's speed and falling

@@ -131,9 +131,17 @@ Scene read_scene(const nlohmann::json& scene_json);
 
 // --------------------------------------------------------------------------------- time step
 
-// The largest time step, as a fraction of the Rayleigh time, that the refusal check accepts. It
-// sits below the stability limits measured by tests/dem/test_stability.cpp (see README).
+// The largest time step, as a fraction of the Rayleigh time, that the refusal check accepts for
+// restitution >= 0.5 (Table 1). It sits below the stability limits measured by
+// tests/dem/test_stability.cpp (see README).
 inline constexpr double max_rayleigh_fraction = 0.5;
+
+// The bound for a restitution (the smaller of particle and wall): strong damping lowers the
+// explicit step's limit (a damped oscillator is stable for omega dt < 2 g(z), g(z) = sqrt(1 +
+// z^2) - z, z the damping ratio), and a settled bed with e = 0.05 runs away from 0.3 T_R. Below
+// e = 0.5 the bound is max_rayleigh_fraction (g(z) / g(z at e = 0.5))^2: 0.39 at e = 0.3, 0.26 at
+// 0.1, 0.23 at 0.05, 0.20 at 0.02, each about 0.8 x the limit measured for it, as 0.5 is for 0.5.
+double max_rayleigh_fraction_for(double restitution);
 
 struct TimeStepPlan {
   double rayleigh_time_s;       // pi R sqrt(rho/G) / (0.1631 nu + 0.8766), smallest particle
@@ -143,7 +151,7 @@ struct TimeStepPlan {
   double hertz_time_s;          // collision duration at that speed (Hertz, equal spheres)
 };
 
-// Throws InputError when the step is above max_rayleigh_fraction of the Rayleigh time.
+// Throws InputError when the step is above max_rayleigh_fraction_for(restitution) x Rayleigh time.
 TimeStepPlan plan_time_step(const Scene& scene);
 
 // Hertz collision duration t_c = 2.868 (m*^2 / (R* E*^2 v0))^(1/5) (Johnson, Contact Mechanics,
