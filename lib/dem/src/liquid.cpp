@@ -59,8 +59,11 @@ void Simulation::Impl::spray_step() {
     // The last droplet carries exactly what is left, so the target is met to the last bit.
     const double kg = std::min(droplet_mass, spray_target - sprayed);
     absorb(static_cast<std::size_t>(hit), kg);
-    sprayed += kg;
     ++droplets;
+    // Counted, not summed: adding the same droplet mass 10^5 times rounds the same way each time,
+    // and the running sum drifted 2e-12 from what the particles hold (tests/dem/test_drift.cpp).
+    sprayed = kg < droplet_mass ? spray_target
+                                : std::min(spray_target, static_cast<double>(droplets) * droplet_mass);
   }
   if (sprayed >= spray_target && !spray_end) spray_end = time;
 }
