@@ -147,19 +147,23 @@ TEST_CASE("stress: a dense bed at 50 rpm and at Fr = 1, at the step bound, stays
 }
 
 // Each at the bound for its restitution (max_rayleigh_fraction_for: 0.225 T_R at e = 0.05, where
-// the constant 0.5 tripped the overlap guard during the pour). Timings: 9.5, 6.5, 2.8, 5.3 s.
-TEST_CASE("stress: extreme valid materials at the step bound", "[dem][stress]") {
+// the constant 0.5 tripped the overlap guard during the pour), at 30 rpm.
+static Observables extreme(Material m) {
   Scene s = small_drum(30.0);
-  auto simulate = [&] {
-    s.wall = s.particle;
-    s.rayleigh_fraction = max_rayleigh_fraction_for(s.particle.restitution);
-    Simulation sim(s);
-    return run(sim, 2.0).last_rev;
-  };
+  s.particle = m;
+  s.wall = m;
+  s.rayleigh_fraction = max_rayleigh_fraction_for(m.restitution);
+  Simulation sim(s);
+  return run(sim, 2.0).last_rev;
+}
+
+// Timing: about 10 s (e = 0.05 needs 2.2 x the steps of e = 0.99: its bound is 0.225 T_R).
+TEST_CASE("stress: extreme restitution at the step bound", "[dem][stress]") {
+  Material m;
   SECTION("restitution 0.05 and 0.99: a cascading bed either way") {
     for (double e : {0.05, 0.99}) {
-      s.particle.restitution = e;
-      const Observables o = simulate();
+      m.restitution = e;
+      const Observables o = extreme(m);
       INFO("e " << e << ": angle " << o.angle_of_repose_deg << " deg, slip " << o.wall_slip_ratio);
       // Measured: 52 and 37 deg, slip 0.33 and 0.34: restitution barely matters in a dense bed.
       CHECK(o.wall_slip_ratio < 0.5);
@@ -167,9 +171,14 @@ TEST_CASE("stress: extreme valid materials at the step bound", "[dem][stress]") 
       CHECK(o.angle_of_repose_deg < 65.0);
     }
   }
+}
+
+// Timing: 6 s.
+TEST_CASE("stress: extreme static friction at the step bound", "[dem][stress]") {
+  Material m;
   SECTION("static friction 0: the wall cannot drag the bed") {
-    s.particle.static_friction = 0.0;
-    const Observables o = simulate();
+    m.static_friction = 0.0;
+    const Observables o = extreme(m);
     INFO("angle " << o.angle_of_repose_deg << " deg, slip " << o.wall_slip_ratio);
     // Without friction the wall pushes only along its normal, through the axis: no torque about
     // it, so the bed stays at the bottom with a flat surface while the drum turns beneath it
@@ -179,8 +188,8 @@ TEST_CASE("stress: extreme valid materials at the step bound", "[dem][stress]") 
     CHECK(o.upper_half_fraction == 0.0);
   }
   SECTION("static friction 2: the bed turns with the wall") {
-    s.particle.static_friction = 2.0;
-    const Observables o = simulate();
+    m.static_friction = 2.0;
+    const Observables o = extreme(m);
     INFO("angle " << o.angle_of_repose_deg << " deg, slip " << o.wall_slip_ratio);
     // Measured: slip 0.12, angle 46 deg (Table 1's 0.8: 0.30 and 43 deg at 50 rpm).
     CHECK(o.wall_slip_ratio < 0.3);
