@@ -35,6 +35,17 @@ void Simulation::Impl::absorb(std::size_t i, double kg) {
   supersaturated += static_cast<long>(liquid[i] > capacity[i]) - static_cast<long>(was_over);
 }
 
+void Simulation::Impl::deliver_droplet(std::size_t hit) {
+  // The last droplet carries exactly what is left, so the target is met to the last bit.
+  const double kg = std::min(droplet_mass, spray_target - sprayed);
+  absorb(hit, kg);
+  ++droplets;
+  // Counted, not summed: adding the same droplet mass 10^5 times rounds the same way each time,
+  // and the running sum drifted 2e-12 from what the particles hold (tests/dem/test_drift.cpp).
+  sprayed = kg < droplet_mass ? spray_target
+                              : std::min(spray_target, static_cast<double>(droplets) * droplet_mass);
+}
+
 void Simulation::Impl::spray_step() {
   const SprayModel& sp = *scene.spray;
   // Q_spr = N m / rho: droplets per second at the set flow rate.
@@ -56,12 +67,8 @@ void Simulation::Impl::spray_step() {
       throw GuardTripped("spray: 100 droplets in a row missed the bed under the nozzle at z = " +
                          std::to_string(nozzle.axial_position_m) +
                          " m; is the wetted spot over the bed?");
-    // The last droplet carries exactly what is left, so the target is met to the last bit.
-    const double kg = std::min(droplet_mass, spray_target - sprayed);
-    absorb(static_cast<std::size_t>(hit), kg);
+    deliver_droplet(static_cast<std::size_t>(hit));
     if (hit_log) hit_log->push_back(hit);
-    sprayed += kg;
-    ++droplets;
   }
   if (sprayed >= spray_target && !spray_end) spray_end = time;
 }

@@ -233,10 +233,7 @@ void Simulation::Impl::replay_step() {
     while (droplets_due >= 1.0 && sprayed < spray_target) {
       droplets_due -= 1.0;
       r.hit_cursor = std::min(std::max(r.hit_cursor, rec.hit_start[s]), total - 1);
-      const double kg = std::min(droplet_mass, spray_target - sprayed);
-      absorb(static_cast<std::size_t>(rec.hits[r.hit_cursor++]), kg);
-      sprayed += kg;
-      ++droplets;
+      deliver_droplet(static_cast<std::size_t>(rec.hits[r.hit_cursor++]));
     }
     if (sprayed >= spray_target && !spray_end) spray_end = time;
   }

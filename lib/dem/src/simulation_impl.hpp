@@ -72,6 +72,7 @@ struct Simulation::Impl {
   void spray_step();
   void transfer_step();
   void absorb(std::size_t i, double kg);  // adds liquid and, if asked, its mass
+  void deliver_droplet(std::size_t hit);   // one droplet (or the last remainder) to `hit`
   // Replay (replay.cpp).
   using ReplayStatus = Simulation::ReplayStatus;
   void setup_replay();
