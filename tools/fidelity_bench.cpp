@@ -121,7 +121,9 @@ std::vector<KnobSetting> knob_settings(const Fidelity& ref, bool quick) {
     out.push_back(verify_default(ref));
     return out;
   }
-  add("shear_modulus_scale", "--shear-modulus-scale", shear, {0.25, 0.1}, 1, "");
+  // 0.1 is not offered: on this scene its impacts overlap by more than the guard allows (25 %
+  // of a radius; overlap grows as G^-2/5), which stopped a run at 0.25 of a radius.
+  add("shear_modulus_scale", "--shear-modulus-scale", shear, {0.5, 0.25}, 1, "");
   add("rayleigh_fraction", "--rayleigh-fraction", rayleigh, {0.35, 0.5}, 1, "");
   // Same d at both scales (11, 12 mm for the 10 mm reference), and the lab's own D/d = 10 kept
   // at the plant (the lab stays real, the plant is coarse-grained 2x); 14 mm would leave the
