@@ -4,6 +4,7 @@
 //   tangential  F_t = -S_t delta_t - 2 sqrt(5/6) beta sqrt(S_t m*) v_t, S_t = 8 G* sqrt(R* delta),
 //               |F_t| <= mu_s |F_n| (the spring is rescaled to the cap while sliding)
 //   rolling     tau = -mu_r |F_n| R_i omega_i / |omega_i|                  (EDEM type A)
+//               or LIGGGHTS' cdt, mu_r F_n,elastic R* against the relative spin (forces.cpp)
 // The normal force is not clamped at zero: the contact ends when the overlap does, and the
 // restitution measured then equals the input e exactly for this damping (tests/dem/test_contact).
 // Clamping (no attraction while the spheres separate) would raise it: e = 0.1 -> 0.25,
@@ -45,7 +46,16 @@ inline ContactConstants contact_constants(const Material& a, const Material& b) 
 struct ContactForce {
   Vec3 force;         // on particle i (the partner gets -force)
   double normal;      // signed normal force (positive = repulsive)
+  double stiffness;   // S_n = 2 E* sqrt(R* delta)
 };
+
+// The Hertz part of the normal force alone, 4/3 E* sqrt(R*) delta^3/2 (cdt rolling). Computed in
+// another order than inside hertz_mindlin on purpose: sharing that product would change how the
+// compiler fuses F_n's multiply-add there, and a pass with cdt compiled in at mu_r = 0 would no
+// longer reproduce one without it bit for bit (tests/dem/test_skips.cpp).
+inline double elastic_normal_force(const ContactForce& cf, double overlap) {
+  return overlap * cf.stiffness * (2.0 / 3.0);
+}
 
 // `shear` is the pair's tangential spring (updated in place); `n` points from j to i; `v_rel` is
 // the velocity of i's contact point relative to j's. Friction is compiled out when not needed.
@@ -58,7 +68,7 @@ template <bool Friction>
   const double s_n = 2.0 * c.modulus * root;
   const double v_n = v_rel.dot(n);
   const double f_n = (2.0 / 3.0) * s_n * overlap - c.damping * std::sqrt(s_n * reduced_mass) * v_n_end;
-  ContactForce out{f_n * n, f_n};
+  ContactForce out{f_n * n, f_n, s_n};
   if constexpr (Friction) {
     const Vec3 v_t = v_rel - v_n * n;
     // Keep the spring in the current tangent plane, at its length (the contact frame rotates).

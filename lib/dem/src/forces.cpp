@@ -1,15 +1,32 @@
 // The force pass: every listed pair and every wall contact, with the terms a scene does not use
 // compiled out (no friction -> no tangential history, mu_r = 0 -> no rolling term, periodic
-// slice -> no end walls). Pairs are visited by rows of i; what a pair does to its partner j is
-// stored with the pair and gathered afterwards, so no two threads write one particle and the
-// sums come out in the same order for any thread count (bit-identical runs).
+// slice -> no end walls; Scene::skip turns each back on, doing nothing, to measure it). Pairs are
+// visited by rows of i; what a pair does to its partner j is stored with the pair and gathered
+// afterwards, so no two threads write one particle and the sums come out in the same order for
+// any thread count (bit-identical runs).
 #include "simulation_impl.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace scaleup::dem {
 namespace {
+
+// Which rolling term the pass compiles in: type A sums a moment per particle that the kick applies
+// (it must see the whole step's spin to stop it without reversing it); cdt is a torque per contact.
+enum class Roll { none, type_a, cdt };
+
+// LIGGGHTS' cdt torque on i: mu_r F_el R* along the relative spin, its normal (torsion) part
+// removed after scaling, as rolling_model_cdt.h does (so a spin partly about the normal meets
+// less than the full moment).
+[[gnu::always_inline]] inline Vec3 cdt_torque(double mu_r, double elastic, double radius, const Vec3& spin,
+                                              const Vec3& n) {
+  const double spin2 = spin.squaredNorm();
+  if (!(spin2 > 0.0)) return Vec3::Zero();
+  const Vec3 t = (mu_r * elastic * radius / std::sqrt(spin2)) * spin;
+  return t - t.dot(n) * n;
+}
 
 struct WallOut {
   Vec3 force = Vec3::Zero();
@@ -21,7 +38,7 @@ struct WallOut {
 
 // One particle against one wall point: n points from the wall into the particle, `wall_velocity`
 // is the velocity of the wall's surface at the contact.
-template <bool Friction, bool Rolling>
+template <bool Friction, Roll Rolling>
 [[gnu::always_inline]] inline void wall_contact(const ContactConstants& c, double overlap, const Vec3& n, const Vec3& xi,
                          const Vec3& vi, const Vec3& vi_end, const Vec3& wi, double ri, double mi,
                          double drum_speed, Vec3& shear, double dt, WallOut& out) {
@@ -33,13 +50,17 @@ template <bool Friction, bool Rolling>
                                                   (vi_end - wall_velocity).dot(n), shear, dt);
   out.force += cf.force;
   if constexpr (Friction) out.torque -= arm * n.cross(cf.force - cf.normal * n);
-  if constexpr (Rolling) out.rolling += c.rolling * std::abs(cf.normal) * ri;
+  if constexpr (Rolling == Roll::type_a) out.rolling += c.rolling * std::abs(cf.normal) * ri;
+  // LIGGGHTS' wall cdt takes the particle's own spin, not its spin relative to the turning wall.
+  if constexpr (Rolling == Roll::cdt)
+    out.torque -= cdt_torque(c.rolling, elastic_normal_force(cf, overlap), arm, wi, n);
   out.overlap_fraction = std::max(out.overlap_fraction, overlap / ri);
   ++out.contacts;
 }
 
-template <bool Friction, bool Rolling, bool Periodic>
+template <bool Friction, Roll Rolling, bool Periodic, bool EndWalls>
 void force_pass(Simulation::Impl& s) {
+  constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
   Particles& p = s.p;
   NeighbourList& nl = s.neighbours;
   const ContactConstants pc = s.particle_contact;
@@ -48,6 +69,7 @@ void force_pass(Simulation::Impl& s) {
   const double length = s.domain.length_m;
   const double drum_r = s.domain.drum_radius_m;
   const double omega = s.drum_speed;
+  const double end_lo = s.end_wall_lo, end_hi = s.end_wall_hi;
   const std::size_t n = p.size();
   double worst = 0.0;
   long pairs_touching = 0, walls_touching = 0;
@@ -70,12 +92,10 @@ void force_pass(Simulation::Impl& s) {
       const double dist2 = d.squaredNorm();
       if (dist2 >= reach * reach) {
         if (nl.touching[k]) {  // the contact just ended: clear its history and partner slot
-          if constexpr (Friction) {
-            nl.shear[k].setZero();
-            nl.partner_torque[nl.slot[k]].setZero();
-          }
+          if constexpr (Friction) nl.shear[k].setZero();
+          if constexpr (PairTorque) nl.partner_torque[nl.slot[k]].setZero();
           nl.partner_force[nl.slot[k]].setZero();
-          if constexpr (Rolling) nl.partner_rolling[nl.slot[k]] = 0.0;
+          if constexpr (Rolling == Roll::type_a) nl.partner_rolling[nl.slot[k]] = 0.0;
           nl.touching[k] = 0;
         }
         continue;
@@ -84,9 +104,10 @@ void force_pass(Simulation::Impl& s) {
       const Vec3 nrm = d / dist;
       const double overlap = reach - dist;
       const double mj = p.mass[j];
+      const double r_red = ri * rj / reach;
       const double a_i = ri - 0.5 * overlap, a_j = rj - 0.5 * overlap;
       const Vec3 v_rel = vi - p.v[j] - (a_i * wi + a_j * p.w[j]).cross(nrm);
-      const ContactForce cf = hertz_mindlin<Friction>(pc, overlap, ri * rj / reach,
+      const ContactForce cf = hertz_mindlin<Friction>(pc, overlap, r_red,
                                                       mi * mj / (mi + mj), nrm, v_rel,
                                                       (vi_end - p.v_end[j]).dot(nrm), nl.shear[k], dt);
       fi += cf.force;
@@ -97,7 +118,14 @@ void force_pass(Simulation::Impl& s) {
         ti -= a_i * lever;
         nl.partner_torque[slot] = -a_j * lever;
       }
-      if constexpr (Rolling) {
+      if constexpr (Rolling == Roll::cdt) {
+        const Vec3 tau = cdt_torque(pc.rolling, elastic_normal_force(cf, overlap), r_red,
+                                    wi - p.w[j], nrm);
+        ti -= tau;
+        if constexpr (Friction) nl.partner_torque[slot] += tau;
+        else nl.partner_torque[slot] = tau;
+      }
+      if constexpr (Rolling == Roll::type_a) {
         const double moment = pc.rolling * std::abs(cf.normal);
         rolling_i += moment * ri;
         nl.partner_rolling[slot] = moment * rj;
@@ -118,8 +146,10 @@ void force_pass(Simulation::Impl& s) {
     } else if constexpr (Friction) {
       s.wall_shear[i].setZero();
     }
-    if constexpr (!Periodic) {
-      const double low = ri - xi.z(), high = xi.z() + ri - length;
+    if constexpr (EndWalls) {
+      // end_lo/end_hi are 0 and L, or -+infinity when a periodic slice runs the general path:
+      // run-time values, so that the tests are really made there.
+      const double low = ri - (xi.z() - end_lo), high = xi.z() + ri - end_hi;
       if (low > 0.0)
         wall_contact<Friction, Rolling>(wc, low, Vec3::UnitZ(), xi, vi, vi_end, wi, ri, mi, omega,
                                         s.end_shear[i], dt, wall);
@@ -133,7 +163,7 @@ void force_pass(Simulation::Impl& s) {
     worst = std::max(worst, wall.overlap_fraction);
     p.f[i] = fi + wall.force;
     p.torque[i] = ti + wall.torque;
-    if constexpr (Rolling) p.rolling[i] = rolling_i + wall.rolling;
+    if constexpr (Rolling == Roll::type_a) p.rolling[i] = rolling_i + wall.rolling;
   }
 
   // Gather what each particle received as a partner, in pair order.
@@ -143,12 +173,12 @@ void force_pass(Simulation::Impl& s) {
     double rolling_j = 0.0;
     for (int q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) {
       fj += nl.partner_force[q];
-      if constexpr (Friction) tj += nl.partner_torque[q];
-      if constexpr (Rolling) rolling_j += nl.partner_rolling[q];
+      if constexpr (PairTorque) tj += nl.partner_torque[q];
+      if constexpr (Rolling == Roll::type_a) rolling_j += nl.partner_rolling[q];
     }
     p.f[j] += fj;
-    if constexpr (Friction) p.torque[j] += tj;
-    if constexpr (Rolling) p.rolling[j] += rolling_j;
+    if constexpr (PairTorque) p.torque[j] += tj;
+    if constexpr (Rolling == Roll::type_a) p.rolling[j] += rolling_j;
   }
   s.max_overlap_last = worst;
   s.max_overlap_seen = std::max(s.max_overlap_seen, worst);
@@ -156,21 +186,41 @@ void force_pass(Simulation::Impl& s) {
   s.wall_contacts = walls_touching;
 }
 
+// Turns run-time choices into template arguments, one at a time.
+template <class F>
+void with_bool(bool b, F&& f) {
+  b ? f(std::true_type{}) : f(std::false_type{});
+}
+template <class F>
+void with_roll(Roll r, F&& f) {
+  switch (r) {
+    case Roll::none: return f(std::integral_constant<Roll, Roll::none>{});
+    case Roll::type_a: return f(std::integral_constant<Roll, Roll::type_a>{});
+    case Roll::cdt: return f(std::integral_constant<Roll, Roll::cdt>{});
+  }
+}
+
 }  // namespace
 
 void Simulation::Impl::compute_forces() {
   // Friction (and with it the tangential history and the torques) is needed when either pair
   // type has mu_s > 0; rolling friction when either has mu_r > 0.
-  const bool friction = particle_contact.friction > 0.0 || wall_contact.friction > 0.0;
-  const bool rolling = particle_contact.rolling > 0.0 || wall_contact.rolling > 0.0;
+  const SkipUnused& skip = scene.skip;
+  const bool friction = !skip.friction || particle_contact.friction > 0.0 || wall_contact.friction > 0.0;
+  Roll roll = Roll::none;
+  if (!skip.rolling || particle_contact.rolling > 0.0 || wall_contact.rolling > 0.0)
+    roll = scene.rolling_model == RollingModel::cdt ? Roll::cdt : Roll::type_a;
   const bool periodic = domain.periodic;
-  if (friction) {
-    if (rolling) periodic ? force_pass<true, true, true>(*this) : force_pass<true, true, false>(*this);
-    else periodic ? force_pass<true, false, true>(*this) : force_pass<true, false, false>(*this);
-  } else {
-    if (rolling) periodic ? force_pass<false, true, true>(*this) : force_pass<false, true, false>(*this);
-    else periodic ? force_pass<false, false, true>(*this) : force_pass<false, false, false>(*this);
-  }
+  const bool end_walls = !periodic || !skip.end_walls;
+  with_bool(friction, [&](auto f) {
+    with_roll(roll, [&](auto r) {
+      with_bool(periodic, [&](auto per) {
+        with_bool(end_walls, [&](auto ends) {
+          if constexpr (per || ends) force_pass<f(), r(), per(), ends()>(*this);
+        });
+      });
+    });
+  });
 }
 
 }  // namespace scaleup::dem

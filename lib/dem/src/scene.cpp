@@ -207,6 +207,10 @@ Scene read_scene(const nlohmann::json& scene_json) {
   s.particle = read_material(in.object("material"), Material{}, true);
   s.wall = in.has("wall") ? read_material(in.object("wall"), s.particle, false) : s.particle;
   s.wall.density_kg_per_m3 = s.particle.density_kg_per_m3;
+  const std::string rolling = in.optional_text("rolling_model").value_or("epsd_type_a");
+  if (rolling == "epsd_type_a") s.rolling_model = RollingModel::epsd_type_a;
+  else if (rolling == "cdt") s.rolling_model = RollingModel::cdt;
+  else in.fail("rolling_model", "expected \"epsd_type_a\" or \"cdt\"");
 
   if (auto ts = in.optional_object("time_step")) {
     if (auto f = ts->optional_number("rayleigh_fraction")) s.rayleigh_fraction = *f;

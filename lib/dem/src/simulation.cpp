@@ -31,7 +31,9 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
       wall_contact(contact_constants(s.particle, s.wall)),
       domain(domain_of(s)),
       dt(plan.time_step_s),
-      drum_speed(s.speed_rad_per_s) {
+      drum_speed(s.speed_rad_per_s),
+      end_wall_lo(domain.periodic ? -INFINITY : 0.0),
+      end_wall_hi(domain.periodic ? INFINITY : domain.length_m) {
   const std::size_t n = initial.size();
   p.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -44,7 +46,7 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
     p.set_mass(i, s.particle.density_kg_per_m3 * volume);
   }
   wall_shear.assign(n, Vec3::Zero());
-  if (!domain.periodic) end_shear.assign(n, Vec3::Zero());
+  if (!domain.periodic || !s.skip.end_walls) end_shear.assign(n, Vec3::Zero());
   thread_count = std::max(1, omp_get_max_threads());
   neighbours.set_threads(thread_count);
   setup_liquid();
@@ -60,7 +62,9 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
 void Simulation::Impl::kick(double h) {
   const std::size_t n = p.size();
   const double g = scene.gravity_m_per_s2;
-  const bool rolling = particle_contact.rolling > 0.0 || wall_contact.rolling > 0.0;
+  // Only type A leaves its moment to the kick; cdt is a torque already in p.torque.
+  const bool rolling = scene.rolling_model == RollingModel::epsd_type_a &&
+                       (particle_contact.rolling > 0.0 || wall_contact.rolling > 0.0 || !scene.skip.rolling);
 #pragma omp parallel for num_threads(thread_count) if (n >= parallel_threshold) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     p.v[i] += h * p.inv_mass[i] * p.f[i];
@@ -105,7 +109,7 @@ void Simulation::Impl::step() {
   // spray starts (no liquid) or while no particle is supersaturated (no transfer).
   if (scene.spray && !spray_end && !settling && time - rotation_start >= scene.spray->start_delay_s)
     spray_step();
-  if (supersaturated > 0) transfer_step();
+  if (supersaturated > 0 || (!scene.skip.liquid && !liquid.empty())) transfer_step();
 }
 
 void Simulation::Impl::trip(std::size_t i, const std::string& quantity, const std::string& why) const {

@@ -22,6 +22,7 @@ struct Simulation::Impl {
   Domain domain;
   double dt;
   double drum_speed;        // rad/s now (zero while settling)
+  double end_wall_lo, end_wall_hi;  // z of the end walls; -+infinity in a periodic slice
   long step_count = 0;
   double time = 0.0;
   double rotation_start = 0.0;

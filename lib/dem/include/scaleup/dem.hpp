@@ -33,6 +33,23 @@ struct Material {
 
 enum class AxialBoundary { periodic, walls };
 
+// Rolling resistance. epsd_type_a (EDEM's type A, the paper's): tau_i = -mu_r |F_n| R_i
+// omega_i / |omega_i|, on each particle's own spin, never reversing it within a step. cdt
+// (LIGGGHTS 3.8 rolling_friction cdt, for side-by-side runs): tau_i = -mu_r F_n,elastic R*
+// (omega_i - omega_j)_perp / |omega_i - omega_j|, equal and opposite on the pair, the part along
+// the normal (torsion) removed; at a wall omega_j = 0 and R* = R_i - delta/2, as LIGGGHTS does.
+enum class RollingModel { epsd_type_a, cdt };
+
+// Terms the kernel leaves out when a scene does not use them (all true). Setting one false runs
+// the general path instead, with the term present and doing nothing, so that bench/bench_skips.cpp
+// can measure what each skip saves and the tests can show it changes no result. C++ only.
+struct SkipUnused {
+  bool end_walls = true;  // periodic slice: no end-wall tests (false: walls at -+infinity)
+  bool rolling = true;    // mu_r = 0: no rolling term (false: the term with mu_r = 0)
+  bool friction = true;   // mu_s = 0: no tangential spring, history or torques
+  bool liquid = true;     // no transfer pass before the spray or while none is supersaturated
+};
+
 // A nozzle above the bed spraying straight down onto a circular wetted spot (Sec. 3, Fig. 1).
 struct Nozzle {
   double axial_position_m = 0.0;          // z of the spot's centre
@@ -112,6 +129,7 @@ struct Scene {
   double packing_fraction = 0.55;
   Material particle;
   Material wall;                      // density unused
+  RollingModel rolling_model = RollingModel::epsd_type_a;  // scene key "rolling_model"
   double rayleigh_fraction = 0.2;
   std::optional<double> time_step_s;  // overrides rayleigh_fraction
   double settle_max_s = 1.0;
@@ -124,6 +142,7 @@ struct Scene {
   std::optional<ReplaySettings> replay;           // requires spray and liquid
   // Stability studies (tests, bench) step past the bound on purpose; scene files cannot.
   bool enforce_time_step_bound = true;
+  SkipUnused skip;
 };
 
 // Reads a scene file's JSON (quantities with units); InputError names the bad key.
