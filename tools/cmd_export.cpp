@@ -15,7 +15,7 @@ namespace scaleup::cli {
 namespace {
 
 struct ExportOptions {
-  std::string scene_file, out_dir, settle, revolutions, dump_every, rolling = "torque";
+  std::string scene_file, out_dir, settle, revolutions, dump_every, rolling;
   long bench_steps = 0;
 };
 
@@ -43,7 +43,13 @@ void run_export_liggghts(const ExportOptions& o) {
   if (o.bench_steps < 0)
     throw InputError("--bench-steps = " + std::to_string(o.bench_steps) + ": must be >= 0");
   deck.bench_steps = o.bench_steps;
-  if (o.rolling == "torque")
+  const bool cdt = scene.rolling_model == dem::RollingModel::cdt;
+  if (cdt && o.rolling == "torque")
+    throw InputError("--rolling = torque: the scene's rolling_model is cdt, LIGGGHTS' own model, "
+                     "so its mu_r is written unchanged; leave --rolling out");
+  if (o.rolling.empty())
+    deck.rolling = cdt ? RollingTransfer::coefficient : RollingTransfer::torque;
+  else if (o.rolling == "torque")
     deck.rolling = RollingTransfer::torque;
   else if (o.rolling == "coefficient")
     deck.rolling = RollingTransfer::coefficient;
@@ -100,9 +106,10 @@ void add_export_command(CLI::App& app) {
       ->type_name("N");
   cmd->add_option(
          "--rolling", options->rolling,
-         "particle-particle rolling coefficient: \"torque\" (default) writes 2 x mu_r so that "
-         "cdt's torque, which uses R_i R_j / (R_i + R_j), equals type A's mu_r F_n R_i for equal "
-         "spheres; \"coefficient\" writes mu_r as given")
+         "particle-particle rolling coefficient of a type A scene: \"torque\" (default) writes 2 x "
+         "mu_r so that cdt's torque, which uses R_i R_j / (R_i + R_j), equals type A's mu_r F_n "
+         "R_i for equal spheres; \"coefficient\" writes mu_r as given (always, for a scene with "
+         "rolling_model cdt)")
       ->type_name("HOW");
   cmd->callback([options] { run_export_liggghts(*options); });
 }

@@ -74,11 +74,13 @@ constexpr const char* differences = R"(#
 #   tangent plane without restoring its length (scaleup keeps the length).
 # - Rolling: cdt is a constant directional torque like EDEM's type A, but it is
 #   mu_r F_n,elastic R_i R_j / (R_i + R_j) along omega_i - omega_j (none between particles that
-#   spin alike), where type A (scaleup) is mu_r |F_n| R_i along omega_i, never reversing a spin
-#   within a step. At the wall both use R_i and omega_i.
+#   spin alike), where type A (scaleup's default) is mu_r |F_n| R_i along omega_i, never reversing
+#   a spin within a step. At the wall both use R_i and omega_i.
 )";
 
-std::string rolling_note(RollingTransfer how) {
+std::string rolling_note(const dem::Scene& s, RollingTransfer how) {
+  if (s.rolling_model == dem::RollingModel::cdt)
+    return "#   This scene has rolling_model cdt: scaleup runs this same model, mu_r as given.\n";
   return how == RollingTransfer::torque
              ? "#   Particle-particle coefficient below: 2 mu_r, the torque of type A for equal "
                "spheres.\n"
@@ -99,7 +101,8 @@ void facet(std::string& stl, const Vertex& a, const Vertex& b, const Vertex& c, 
 
 // The particle-particle rolling coefficient for LIGGGHTS (see RollingTransfer).
 double rolling_pp(const dem::Scene& s, RollingTransfer how) {
-  return how == RollingTransfer::torque ? 2.0 * s.particle.rolling_friction
+  const bool doubled = how == RollingTransfer::torque && s.rolling_model != dem::RollingModel::cdt;
+  return doubled ? 2.0 * s.particle.rolling_friction
                                         : s.particle.rolling_friction;
 }
 
@@ -128,7 +131,7 @@ void materials(std::string& deck, const dem::Scene& s, RollingTransfer how) {
   pairs("coefficientFriction", p.static_friction, w.static_friction,
         "material/wall.static_friction");
   pairs("coefficientRollingFriction", rolling_pp(s, how), w.rolling_friction,
-        how == RollingTransfer::torque
+        rolling_pp(s, how) != p.rolling_friction
             ? "2 x material.rolling_friction (see header), wall.rolling_friction"
             : "material/wall.rolling_friction as given (see header)");
 }
@@ -265,7 +268,7 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   note(deck,
        "Run it in this directory: liggghts -in in.drum, or mpirun -np P liggghts -in in.drum");
   deck += differences;
-  deck += rolling_note(o.rolling);
+  deck += rolling_note(s, o.rolling);
   note(deck,
        format("- Drum: %d x %d facet pairs, standing off the cylinder by up to %.3g m (%.2g %%",
               mesh.segments, mesh.rings, mesh.sagitta_m, 100.0 * mesh.sagitta_m / (0.5 * d_min)));

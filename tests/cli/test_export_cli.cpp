@@ -370,3 +370,28 @@ TEST_CASE("export liggghts: bad input exits 2 with one line naming the key, writ
   }
   CHECK_FALSE(fs::exists(dir / "in.drum"));
 }
+
+namespace scaleup_export_cli {
+
+TEST_CASE("export liggghts: a cdt scene keeps its mu_r; --rolling torque is refused for it",
+          "[export]") {
+  nlohmann::json scene = nlohmann::json::parse(slurp(slice));
+  scene["rolling_model"] = "cdt";
+  const double mu_r = scene["material"]["rolling_friction"].get<double>();
+  const std::string cdt_scene = write_scene("cdt.json", scene).string();
+  const fs::path dir = scratch_dir() / "cdt";
+  const Run r = run_scaleup({"export", "liggghts", cdt_scene, "--out", dir.string()});
+  REQUIRE(r.exit_code == 0);
+  const std::string deck = slurp(dir / "in.drum");
+  // The same model on both sides: LIGGGHTS gets the scene's coefficient unchanged.
+  CHECK(numbers_after(deck, "fix m_coefficientRollingFriction all property/global "
+                            "coefficientRollingFriction peratomtypepair 2") ==
+        std::vector<double>{mu_r, mu_r, mu_r, mu_r});
+  CHECK_THAT(deck, Catch::Contains("rolling_model cdt"));
+  const Run refused = run_scaleup({"export", "liggghts", cdt_scene, "--out",
+                                   (scratch_dir() / "cdt_refused").string(), "--rolling", "torque"});
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Catch::Contains("--rolling"));
+}
+
+}  // namespace scaleup_export_cli
