@@ -1,12 +1,14 @@
 // Throughput of the DEM kernel on the paper's Table 3 small slice (D = 10 cm, W = 4 cm periodic,
 // d = 2.5 mm, 8000 particles, 12.7 rpm, Table 1 material, rolling friction on): particle-steps
-// per second at 1 and 2 threads, measured in one run on the same settled bed.
-//   cmake --build build --target bench && ./build/bench/bench_slice [steps] [particles]
+// per second at 1 and 2 threads, measured in one run on the same settled bed. The third argument
+// picks the rolling model: epsd_type_a (default) or cdt (LIGGGHTS', for bench/liggghts_compare.sh).
+//   cmake --build build --target bench && ./build/bench/bench_slice [steps] [particles] [model]
 #include "scaleup/dem.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 using namespace scaleup::dem;
 
@@ -20,11 +22,13 @@ int main(int argc, char** argv) {
   s.particle_size.mean_m = 2.5e-3;
   s.particle_count = argc > 2 ? std::atol(argv[2]) : 8000;
   s.settle_max_s = 0.6;
+  if (argc > 3 && std::strcmp(argv[3], "cdt") == 0) s.rolling_model = RollingModel::cdt;
   Simulation sim(s);
   const auto t0 = std::chrono::steady_clock::now();
   const bool settled = sim.settle();
   const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   sim.step(static_cast<long>(0.3 / sim.time_step().time_step_s));  // let the bed start rolling
+  std::printf("rolling model %s\n", s.rolling_model == RollingModel::cdt ? "cdt" : "epsd_type_a");
   std::printf("particles %zu  dt %.3e s (%.2f T_R)  settled %s in %.2f s simulated, %.1f s wall\n",
               sim.size(), sim.time_step().time_step_s, sim.time_step().rayleigh_fraction,
               settled ? "yes" : "no", sim.time_s(), settle_s);

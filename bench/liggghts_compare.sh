@@ -3,31 +3,41 @@
 # side"): particle-steps per second at 1 and 2 cores, their ratios, and the dynamic angle of
 # repose of each, in one run on this machine. LIGGGHTS gets the deck `scaleup export liggghts`
 # writes (same material, contact law, drum, rotation and time step; its header lists where the
-# physics differs), with the domain cut along the drum axis on 2 ranks.
+# physics differs), with the domain cut along the drum axis on 2 ranks. scaleup runs LIGGGHTS'
+# rolling model (rolling_model cdt) for the timings and the cdt angle, and its default EDEM type A
+# for a second angle.
 #
-#   bench/liggghts_compare.sh [--steps N] [--no-angles] [--build DIR] [--work DIR]
+#   bench/liggghts_compare.sh [--steps N] [--revolutions R] [--no-angles] [--build DIR] [--work DIR]
 #
-# --steps N     steps timed after settling and 0.3 s of rotation (default 4000, as bench_slice)
-# --no-angles   throughput only; the angle runs (2 revolutions in each code) take most of the time
+# --steps N        steps timed after settling and 0.3 s of rotation (default 4000, as bench_slice)
+# --revolutions R  of the angle runs (default 2, as the paper); the angle is averaged over the
+#                  last revolution, or over the second half of the run when R <= 1
+# --no-angles      throughput only; the angle runs take most of the time
+# --no-throughput  angles only (a loaded machine may run the two halves side by side)
 # --build DIR   scaleup's CMake build directory (default: build; configured Release if missing)
 # --work DIR    where the runs go (default: DIR/liggghts_compare, emptied first)
 #
-# Timings on a shared machine are noisy: each is the best of two (two timed runs in one LIGGGHTS
-# process, two bench_slice processes), and the load average is printed beside them.
+# Timings on a shared machine are noisy: each is the best of two or three (two timed runs in one
+# LIGGGHTS process, three alternating rounds in bench_slice), and the load average is printed
+# beside them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 steps=4000
+revolutions=2
 angles=1
+throughput=1
 build=build
 work=
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps=$2; shift 2 ;;
+    --revolutions) revolutions=$2; shift 2 ;;
     --no-angles) angles=0; shift ;;
+    --no-throughput) throughput=0; shift ;;
     --build) build=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
-    *) echo "usage: $0 [--steps N] [--no-angles] [--build DIR] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--steps N] [--revolutions R] [--no-angles] [--no-throughput] [--build DIR] [--work DIR]" >&2; exit 2 ;;
   esac
 done
 scene=data/experiments/scenes/table3_small_slice.json
@@ -53,14 +63,33 @@ work=$(cd "$work" && pwd)
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 echo "load average at the start: $(load)"
 
+# The slice with the run's length and settle time (both codes settle at most 0.5 s), in each
+# rolling model.
+variant() {  # MODEL OUT.json
+  python3 - "$scene" "$1" "$revolutions" "$2" <<'PY'
+import json, sys
+scene, model, revolutions, out = sys.argv[1:]
+s = json.load(open(scene))
+s["rolling_model"] = model
+s["run"] = {"settle": "0.5 s", "revolutions": float(revolutions)}
+json.dump(s, open(out, "w"), indent=1)
+PY
+}
+variant cdt "$work/slice_cdt.json"
+variant epsd_type_a "$work/slice_type_a.json"
+# Average over the last revolution, or the second half of a run of at most one revolution.
+span=$(awk -v r="$revolutions" 'BEGIN { print (r <= 1 ? r / 2 : 1) }')
+
 # Best particle-steps/s of a LIGGGHTS log's last two runs, from its own timing lines:
 # "Loop time of X on P procs for N steps with M atoms[, finish time ...]".
 liggghts_rate() {
   grep '^Loop time of' "$1" | tail -2 | awk '{ r = $9 * $12 / $4; if (r > best) best = r } END { printf "%.4g", best }'
 }
 
+lg1=0 lg2=0 su1=0 su2=0
+if [ "$throughput" = 1 ]; then
 # ---- throughput: LIGGGHTS at 1 core and 2 ranks (processors 1 1 *: slabs along z) ----
-"$scaleup" export liggghts "$scene" --out "$work/bench" --settle "0.5 s" --bench-steps "$steps"
+"$scaleup" export liggghts "$work/slice_cdt.json" --out "$work/bench" --settle "0.5 s" --bench-steps "$steps"
 (cd "$work/bench" && "$liggghts" -in in.drum -log log.np1 > screen.np1)
 lg1=$(liggghts_rate "$work/bench/log.np1")
 echo "LIGGGHTS 1 core: $lg1 particle-steps/s (load $(load))"
@@ -69,10 +98,9 @@ grep -q '1 by 1 by 2 MPI processor grid' "$work/bench/screen.np2" || { echo "LIG
 lg2=$(liggghts_rate "$work/bench/log.np2")
 echo "LIGGGHTS 2 ranks: $lg2 particle-steps/s (load $(load))"
 
-# ---- throughput: scaleup's bench_slice (same scene in code; prints 1 and 2 threads) ----
-for k in 1 2; do
-  "$bench_slice" "$steps" | tee "$work/bench_slice.$k.txt"
-done
+# ---- throughput: scaleup's bench_slice (same scene in code, cdt; prints 1 and 2 threads) ----
+"$bench_slice" "$steps" 8000 cdt | tee "$work/bench_slice.1.txt"
+echo "(load $(load))"
 scaleup_rate() {  # best over the bench_slice runs of "[round K,] threads T: X M particle-steps/s"
   cat "$work"/bench_slice.*.txt | awk -v t="$1" '{
       for (i = 1; i + 2 <= NF; ++i)
@@ -81,23 +109,36 @@ scaleup_rate() {  # best over the bench_slice runs of "[round K,] threads T: X M
 }
 su1=$(scaleup_rate 1)
 su2=$(scaleup_rate 2)
+fi
 
-# ---- dynamic angle of repose after two revolutions at 12.7 rpm, last revolution averaged ----
+# ---- dynamic angle of repose at 12.7 rpm, averaged over the last `span` revolutions ----
 lg_angle="not run (--no-angles)"
 su_angle="not run (--no-angles)"
+sa_angle="not run (--no-angles)"
 lg_long=""
 su_long=""
 if [ "$angles" = 1 ]; then
-  "$scaleup" export liggghts "$scene" --out "$work/angle" --settle "0.5 s"
+  "$scaleup" export liggghts "$work/slice_cdt.json" --out "$work/angle" --settle "0.5 s"
   (cd "$work/angle" && mpirun --allow-run-as-root -np 2 "$liggghts" -in in.drum -log log.np2 > screen.np2)
-  "$angle_from_dump" "$scene" "$work"/angle/dump_*.txt > "$work/angle/angles.txt"
+  # Dumps are written every 1/20 revolution over the last revolution (all of a shorter run).
+  mapfile -t dumps < <(ls "$work"/angle/dump_*.txt | sort -t_ -k2 -n)
+  keep=$(awk -v r="$revolutions" -v n="${#dumps[@]}" 'BEGIN { print (r <= 1 ? int(n / 2) + 1 : n) }')
+  "$angle_from_dump" "$work/slice_cdt.json" "${dumps[@]: -$keep}" > "$work/angle/angles.txt"
   lg_angle=$(tail -1 "$work/angle/angles.txt" | sed 's/^angle of repose //')
-  lg_long=$(grep '^Loop time of' "$work/angle/log.np2" | tail -1 | awk '{ printf "%.4g", $9 * $12 / $4 }')
-  "$scaleup" simulate "$scene" --out "$work/scaleup" --threads 2 | tee "$work/simulate.txt"
-  summary=$work/scaleup/summary.json
-  field() { grep -o "\"$1\": *[-0-9.eE+]*" "$summary" | head -1 | sed 's/.*: *//'; }
-  su_angle=$(printf "%.2f deg (std %.2f, last revolution)" "$(field angle_of_repose_deg)" "$(field angle_of_repose_std_deg)")
-  su_long=$(printf "%.4g" "$(field particle_steps_per_second)")
+  lg_long=$(grep '^Loop time of' "$work/angle/log.np2" | awk '{ t += $4; ps += $9 * $12 } END { printf "%.4g", ps / t }')
+  # The same average over scaleup's timeseries (rows every 1/20 revolution; 0 = no surface).
+  series_angle() {
+    awk -F, -v r="$revolutions" -v span="$span" 'NR > 1 && $2 > r - span - 1e-9 && $4 != 0 {
+        n++; s += $4; q += $4 * $4 }
+      END { m = s / n; sd = n > 1 ? sqrt((q - n * m * m) / (n - 1)) : 0
+            printf "%.2f deg (std %.2f, %d samples)", m, sd, n }' "$1"
+  }
+  for model in cdt type_a; do
+    "$scaleup" simulate "$work/slice_$model.json" --out "$work/scaleup_$model" --threads 2 | tee "$work/simulate_$model.txt"
+  done
+  su_angle=$(series_angle "$work/scaleup_cdt/timeseries.csv")
+  sa_angle=$(series_angle "$work/scaleup_type_a/timeseries.csv")
+  su_long=$(grep -o '"particle_steps_per_second": *[-0-9.eE+]*' "$work/scaleup_cdt/summary.json" | sed 's/.*: *//' | xargs printf "%.4g")
 fi
 
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "-" }'; }
@@ -105,7 +146,7 @@ mps() { awk -v r="$1" 'BEGIN { printf "%6.2f M", r / 1e6 }'; }
 cat <<EOF
 
 === Table 3 small slice: 8000 x 2.5 mm, D 10 cm, W 4 cm periodic, 12.7 rpm, Table 1 material ===
-particle-steps/s, $steps steps after settling and 0.3 s of rotation, best of two:
+particle-steps/s, $steps steps after settling and 0.3 s of rotation, best of 2 (LIGGGHTS) or 3 (scaleup), both cdt:
                       1 core       2 cores
   LIGGGHTS 3.8       $(mps "$lg1")     $(mps "$lg2")   (2 MPI ranks, domain cut along z)
   scaleup            $(mps "$su1")     $(mps "$su2")   (bench_slice, OpenMP threads)
@@ -113,11 +154,12 @@ particle-steps/s, $steps steps after settling and 0.3 s of rotation, best of two
 EOF
 if [ "$angles" = 1 ]; then
   cat <<EOF
-whole 2-revolution runs on 2 cores: LIGGGHTS $(mps "$lg_long") (last revolution, with dumps),
-  scaleup $(mps "$su_long") (scaleup simulate, settling included)
-dynamic angle of repose after 2 revolutions (scaleup's observer on both):
-  LIGGGHTS  $lg_angle
-  scaleup   $su_angle
+whole $revolutions-revolution runs on 2 cores: LIGGGHTS $(mps "$lg_long") (all its runs, with dumps),
+  scaleup $(mps "$su_long") (scaleup simulate, cdt, settling included)
+dynamic angle of repose, $revolutions revolutions, mean of the last $span revolution (scaleup's observer on all):
+  LIGGGHTS 3.8 (cdt)      $lg_angle
+  scaleup, cdt            $su_angle
+  scaleup, EDEM type A    $sa_angle
 EOF
 fi
 echo "load average at the end: $(load)   (2 cores; other work on the machine slows both codes)"
