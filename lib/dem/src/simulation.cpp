@@ -8,6 +8,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -18,15 +19,23 @@ namespace {
 Domain domain_of(const Scene& s) {
   return {0.5 * s.drum_diameter_m, s.drum_length_m, s.axial_boundary == AxialBoundary::periodic};
 }
-// Skin of the Verlet list: a tenth of the smallest diameter keeps rebuilds tens of steps apart in
-// a drum and the list short (measured in bench/bench_slice.cpp).
-double skin_of(const Scene& s) { return 0.1 * s.particle_size.min_m(); }
+// Skin of the Verlet list. The list is rebuilt when any particle has moved half the skin, and in a
+// drum the fastest particles run down the avalanche at about sqrt(g D): a thin skin (0.1 d)
+// rebuilt every 2.4 steps in Table 2's 40 cm plant slice, 6 in a 10 cm one. Twelve steps of
+// travel at that speed, kept within 0.1-0.5 d, was fastest in both (bench/bench_skin.cpp: 1.7x
+// and 1.2x over 0.1 d); a thicker skin lengthens every row of the list.
+double skin_of(const Scene& s, double dt) {
+  const double d = s.particle_size.min_m();
+  if (s.skin_fraction) return *s.skin_fraction * d;
+  const double travel = 12.0 * std::sqrt(s.gravity_m_per_s2 * s.drum_diameter_m) * dt;
+  return std::clamp(travel, 0.1 * d, 0.5 * d);
+}
 }  // namespace
 
 Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
     : scene(s),
       plan(plan_time_step(s)),
-      neighbours(domain_of(s), s.particle_size.max_m(), skin_of(s)),
+      neighbours(domain_of(s), s.particle_size.max_m(), skin_of(s, plan.time_step_s)),
       particle_contact(contact_constants(s.particle, s.particle)),
       wall_contact(contact_constants(s.particle, s.wall)),
       domain(domain_of(s)),

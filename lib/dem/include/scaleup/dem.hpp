@@ -140,6 +140,9 @@ struct Scene {
   std::optional<LiquidModel> liquid;              // required when spray is given
   Sampling sampling;
   std::optional<ReplaySettings> replay;           // requires spray and liquid
+  // Verlet skin as a fraction of the smallest diameter; default: 12 steps of travel at sqrt(g D),
+  // within 0.1-0.5 (bench/bench_skin.cpp measured the choice on two drums).
+  std::optional<double> skin_fraction;
   // Stability studies (tests, bench) step past the bound on purpose; scene files cannot.
   bool enforce_time_step_bound = true;
   SkipUnused skip;
