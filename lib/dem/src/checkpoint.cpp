@@ -133,8 +133,7 @@ Simulation Simulation::load_checkpoint(const Scene& scene, const std::string& pa
       replay_fields(r, rp);
       if (rp.status.phase == Simulation::ReplayStatus::Phase::recording) s.hit_log = &rp.rec.hits;
       for (std::size_t k = 0; k < rp.open.size(); ++k)
-        rp.open_index[(static_cast<std::uint64_t>(static_cast<std::uint32_t>(rp.open[k].i)) << 32) |
-                      static_cast<std::uint32_t>(rp.open[k].j)] = k;
+        rp.open_index[pair_key(rp.open[k].i, rp.open[k].j)] = k;
     }
     bool has_end = false;
     double end = 0.0;

@@ -8,15 +8,6 @@
 
 namespace scaleup::dem {
 
-namespace {
-
-std::uint64_t key_of(int i, int j) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
-         static_cast<std::uint32_t>(j);
-}
-
-}  // namespace
-
 std::size_t FlowRecording::bytes() const {
   return hit_start.size() * sizeof(std::int64_t) + hits.size() * sizeof(int) +
          event_start.size() * sizeof(std::int64_t) +
@@ -62,8 +53,7 @@ void Simulation::Impl::store_frame(std::vector<Eigen::Vector3f>& x_out, bool ful
 // those of the one before, within the settings' tolerances.
 bool Simulation::Impl::flow_is_steady() {
   Replay& r = *replay;
-  const double revolutions = std::abs(scene.speed_rad_per_s) * (time - rotation_start) / (2 * M_PI);
-  const long index = static_cast<long>(revolutions);
+  const long index = static_cast<long>(rotated_revolutions());
   bool steady = false;
   if (index != r.revolution_index) {
     if (r.revolution_index >= 0 && r.energy_count > 0) {
@@ -84,10 +74,7 @@ bool Simulation::Impl::flow_is_steady() {
     r.energy_sum = r.angle_sum = 0.0;
     r.energy_count = r.angle_count = 0;
   }
-  double energy = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    energy += 0.5 * p.mass[i] * p.v[i].squaredNorm() + 0.5 / p.inv_inertia[i] * p.w[i].squaredNorm();
-  r.energy_sum += energy, ++r.energy_count;
+  r.energy_sum += kinetic_energy(), ++r.energy_count;
   const FreeSurface f = fit_free_surface(*this, contacts_per_particle(*this));
   if (f.valid) r.angle_sum += std::atan(std::abs(f.slope)) * 180.0 / M_PI, ++r.angle_count;
   return steady;
@@ -97,8 +84,7 @@ void Simulation::Impl::begin_recording(bool steady) {
   Replay& r = *replay;
   r.status.phase = ReplayStatus::Phase::recording;
   r.status.steady_detected = steady;
-  r.status.recording_start_revolutions =
-      std::abs(scene.speed_rad_per_s) * (time - rotation_start) / (2 * M_PI);
+  r.status.recording_start_revolutions = rotated_revolutions();
   store_frame(r.rec.x, true);
   hit_log = &r.rec.hits;
   if (scene.liquid->transfer == LiquidModel::Transfer::per_step)
@@ -128,8 +114,8 @@ void Simulation::Impl::record_contact_events() {
       if (nl.touching[k] & 1) now.push_back({static_cast<int>(i), nl.partner[k]});
   std::size_t a = 0, b = 0;
   while (a < r.open.size() || b < now.size()) {
-    const std::uint64_t ka = a < r.open.size() ? key_of(r.open[a].i, r.open[a].j) : ~0ULL;
-    const std::uint64_t kb = b < now.size() ? key_of(now[b].i, now[b].j) : ~0ULL;
+    const std::uint64_t ka = a < r.open.size() ? pair_key(r.open[a].i, r.open[a].j) : ~0ULL;
+    const std::uint64_t kb = b < now.size() ? pair_key(now[b].i, now[b].j) : ~0ULL;
     if (ka == kb) ++a, ++b;
     else if (kb < ka) r.rec.events.push_back(now[b++]);
     else r.rec.events.push_back({-1 - r.open[a].i, r.open[a].j}), ++a;
@@ -143,9 +129,7 @@ void Simulation::Impl::replay_after_live_step() {
   if (r.status.phase == Phase::waiting_for_steady_flow) {
     if (++r.waited_steps % r.rec.frame_steps != 0) return;
     const bool steady = flow_is_steady();
-    const double revolutions =
-        std::abs(scene.speed_rad_per_s) * (time - rotation_start) / (2 * M_PI);
-    if (steady || revolutions >= r.settings.max_wait_revolutions) begin_recording(steady);
+    if (steady || rotated_revolutions() >= r.settings.max_wait_revolutions) begin_recording(steady);
     return;
   }
   if (r.status.phase != Phase::recording) return;
@@ -163,8 +147,7 @@ void Simulation::Impl::replay_after_live_step() {
   store_frame(rec.x_end, false);
   hit_log = nullptr;
   r.status.phase = Phase::replaying;
-  r.status.replay_start_revolutions =
-      std::abs(scene.speed_rad_per_s) * (time - rotation_start) / (2 * M_PI);
+  r.status.replay_start_revolutions = rotated_revolutions();
   r.status.recorded_steps = rec.steps;
   r.status.droplet_hits = static_cast<long>(rec.hits.size());
   r.status.contact_events = static_cast<long>(rec.events.size());
@@ -252,22 +235,22 @@ void Simulation::Impl::replay_transfer(long s) {
     auto& where = r.open_index;
     if (s == 0) {  // the open set was just reset to the recording's start
       where.clear();
-      for (std::size_t k = 0; k < r.open.size(); ++k) where[key_of(r.open[k].i, r.open[k].j)] = k;
+      for (std::size_t k = 0; k < r.open.size(); ++k) where[pair_key(r.open[k].i, r.open[k].j)] = k;
     }
     for (std::int64_t e = rec.event_start[s]; e < rec.event_start[s + 1]; ++e) {
       const ContactEvent& ev = rec.events[e];
       if (ev.i >= 0) {
-        where[key_of(ev.i, ev.j)] = r.open.size();
+        where[pair_key(ev.i, ev.j)] = r.open.size();
         r.open.push_back(ev);
         continue;
       }
-      const auto it = where.find(key_of(-1 - ev.i, ev.j));
+      const auto it = where.find(pair_key(-1 - ev.i, ev.j));
       if (it == where.end()) continue;
       const std::size_t k = it->second;
       where.erase(it);
       if (k + 1 != r.open.size()) {
         r.open[k] = r.open.back();
-        where[key_of(r.open[k].i, r.open[k].j)] = k;
+        where[pair_key(r.open[k].i, r.open[k].j)] = k;
       }
       r.open.pop_back();
     }

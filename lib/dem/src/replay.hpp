@@ -21,6 +21,11 @@ namespace scaleup::dem {
 struct ContactEvent {
   int i, j;
 };
+// One number per pair, ordered as the pair list is (i, then j): the key of the open-contact index.
+inline std::uint64_t pair_key(int i, int j) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
+         static_cast<std::uint32_t>(j);
+}
 
 struct FlowRecording {
   long steps = 0;                          // recorded steps (a whole number of frames)

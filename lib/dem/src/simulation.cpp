@@ -263,12 +263,13 @@ double Simulation::liquid_held_kg() const {
   return sum;
 }
 
-double Simulation::kinetic_energy_j() const {
-  const Particles& p = impl_->p;
+double Simulation::Impl::kinetic_energy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
     e += 0.5 * p.mass[i] * p.v[i].squaredNorm() + 0.5 / p.inv_inertia[i] * p.w[i].squaredNorm();
   return e;
 }
+
+double Simulation::kinetic_energy_j() const { return impl_->kinetic_energy(); }
 
 }  // namespace scaleup::dem

@@ -6,6 +6,7 @@
 #include "particles.hpp"
 #include "replay.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <random>
@@ -53,6 +54,10 @@ struct Simulation::Impl {
   std::vector<int>* hit_log = nullptr;  // while recording a replay: droplet recipients
 
   std::optional<Replay> replay;         // scene.replay (replay.cpp)
+  double kinetic_energy() const;       // translational + rotational (J)
+  double rotated_revolutions() const {  // turns of the drum since it started, either way round
+    return std::abs(scene.speed_rad_per_s) * (time - rotation_start) / (2.0 * M_PI);
+  }
   bool replaying() const {
     return replay && replay->status.phase == ReplayStatus::Phase::replaying;
   }
