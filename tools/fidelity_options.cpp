@@ -25,7 +25,7 @@ void add_fidelity_options(CLI::App* cmd, FidelityOptions& o) {
                   "G^-1/2 (default 1)");
   cmd->add_option("--replay", o.replay,
                   "off, or K: record K revolutions of the steady flow and carry the liquid on "
-                  "over them (needs mass_follows_liquid false, which it sets; default 2)");
+                  "over them (needs mass_follows_liquid false, which it sets; default 1)");
 }
 
 Fidelity fidelity_from(const FidelityOptions& o) {

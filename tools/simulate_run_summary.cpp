@@ -14,6 +14,21 @@ namespace {
 
 std::string num(double x) { return short_number(x); }
 
+// What the steady-flow test compared, revolution by revolution, so that a report shows why the
+// recording began where it did.
+nlohmann::json steady_flow_log_json(const dem::Simulation& sim) {
+  nlohmann::json rows = nlohmann::json::array();
+  int revolution = 0;
+  for (const dem::Simulation::RevolutionMeans& m : sim.steady_flow_log())
+    rows.push_back({{"revolution", revolution++},
+                    {"kinetic_energy_J", m.kinetic_energy_j},
+                    {"kinetic_energy_error_J", m.kinetic_energy_error_j},
+                    {"angle_deg", m.angle_valid ? nlohmann::json(m.angle_deg) : nlohmann::json()},
+                    {"angle_error_deg",
+                     m.angle_valid ? nlohmann::json(m.angle_error_deg) : nlohmann::json()}});
+  return rows;
+}
+
 struct Averages {
   double angle_deg = 0, angle_std_deg = 0, bend_deg = 0, speed = 0, coordination = 0, slip = 0,
          airborne = 0, upper_half = 0;
@@ -175,6 +190,7 @@ RunResult finish_run(const dem::Scene& scene, const RunOptions& options, dem::Si
                    {"boundaries", r.boundaries},
                    {"mean_match_distance_m", r.mean_match_distance_m},
                    {"mass_follows_liquid", false},
+                   {"steady_flow_log", steady_flow_log_json(sim)},
                    {"note", "after replay_start_revolutions the liquid moved over the recorded "
                             "flow; observables of those revolutions are the recording's"}};
     if (r.phase != Phase::replaying)

@@ -93,6 +93,48 @@ TEST_CASE("replay conserves liquid and ends the spray when the direct run does",
   }
 }
 
+TEST_CASE("the wait for steady flow logs each revolution and records by its rule",
+          "[dem][replay]") {
+  Scene s = replay_slice(LiquidModel::Transfer::per_contact);
+  s.replay->max_wait_revolutions = 4.0;
+  Simulation sim(s);
+  sim.settle();
+  const long per_revolution = std::lround(revolution_s(s) / sim.time_step().time_step_s);
+  while (sim.replay_status().phase == Simulation::ReplayStatus::Phase::waiting_for_steady_flow) {
+    sim.step(per_revolution / 20);
+    REQUIRE(sim.revolutions() < 5.0);
+  }
+  const Simulation::ReplayStatus r = sim.replay_status();
+  const auto log = sim.steady_flow_log();
+  // One row per revolution finished before the recording began (checked at frames).
+  REQUIRE(log.size() == static_cast<std::size_t>(r.recording_start_revolutions + 1e-9));
+  for (const auto& m : log) {
+    CHECK(m.kinetic_energy_j > 0.0);
+    CHECK(m.kinetic_energy_error_j >= 0.0);
+    CHECK(m.kinetic_energy_error_j < m.kinetic_energy_j);
+    if (m.angle_valid) CHECK(m.angle_error_deg >= 0.0);
+  }
+  INFO("recording from " << r.recording_start_revolutions << " rev, steady " << r.steady_detected);
+  if (r.steady_detected) {
+    // The rule, applied to the last two rows, passes; applied to any earlier pair, it failed.
+    auto passes = [&](std::size_t n) {
+      const auto &a = log[n - 1], &b = log[n];
+      const double allowance = 2.0 * std::sqrt(2.0);
+      return std::abs(b.kinetic_energy_j - a.kinetic_energy_j) <
+                 std::max(0.1 * a.kinetic_energy_j, allowance * b.kinetic_energy_error_j) &&
+             (!a.angle_valid || !b.angle_valid ||
+              std::abs(b.angle_deg - a.angle_deg) <
+                  std::max(2.0, allowance * b.angle_error_deg)) &&
+             a.angle_valid == b.angle_valid;
+    };
+    REQUIRE(log.size() >= 2);
+    CHECK(passes(log.size() - 1));
+    for (std::size_t n = 1; n + 1 < log.size(); ++n) CHECK_FALSE(passes(n));
+  } else {
+    CHECK(r.recording_start_revolutions >= s.replay->max_wait_revolutions);
+  }
+}
+
 TEST_CASE("a replay resumed from a checkpoint continues bit for bit", "[dem][replay][checkpoint]") {
   const Scene s = replay_slice(LiquidModel::Transfer::per_step);
   Simulation straight(s);

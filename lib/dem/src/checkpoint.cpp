@@ -14,7 +14,7 @@
 namespace scaleup::dem {
 namespace {
 
-constexpr char magic[] = "scaleup-checkpoint-2";
+constexpr char magic[] = "scaleup-checkpoint-3";
 
 struct Writer {
   std::ostream& out;
@@ -60,9 +60,7 @@ void fields(IO& io, P& p, N& nl, S& s) {
 template <class IO, class R>
 void replay_fields(IO& io, R& r) {
   io.value(r.status); io.value(r.steps_per_revolution); io.value(r.revolution_index);
-  io.value(r.energy_sum); io.value(r.angle_sum); io.value(r.energy_count);
-  io.value(r.angle_count); io.value(r.previous_energy); io.value(r.previous_angle);
-  io.value(r.previous_angle_valid); io.value(r.waited_steps);
+  io.vector(r.frame_energy); io.vector(r.frame_angle); io.value(r.waited_steps); io.vector(r.log);
   auto& rec = r.rec;
   io.value(rec.steps); io.value(rec.frame_steps); io.vector(rec.hit_start); io.vector(rec.hits);
   io.vector(rec.event_start); io.vector(rec.events); io.vector(rec.open_at_start);

@@ -49,34 +49,74 @@ void Simulation::Impl::store_frame(std::vector<Eigen::Vector3f>& x_out, bool ful
   }
 }
 
-// Steady: the mean kinetic energy and surface angle of the last full revolution agree with
-// those of the one before, within the settings' tolerances.
+namespace {
+// Mean of a revolution's frame samples and its standard error from five batch means: frames a
+// few apart are correlated (a slumping bed's avalanches last a fraction of a revolution), so the
+// frames' own scatter would understate the error of their mean.
+struct WindowMean {
+  double mean = 0, standard_error = 0;
+  int samples = 0;
+};
+WindowMean window_mean(const std::vector<double>& frames) {
+  std::vector<double> x;
+  for (double v : frames)
+    if (std::isfinite(v)) x.push_back(v);
+  WindowMean w;
+  w.samples = static_cast<int>(x.size());
+  if (x.empty()) return w;
+  for (double v : x) w.mean += v;
+  w.mean /= w.samples;
+  const int batches = std::min(5, w.samples);
+  if (batches < 2) return w;
+  double scatter = 0;
+  for (int b = 0; b < batches; ++b) {
+    const std::size_t lo = x.size() * b / batches, hi = x.size() * (b + 1) / batches;
+    double m = 0;
+    for (std::size_t k = lo; k < hi; ++k) m += x[k];
+    m /= static_cast<double>(hi - lo);
+    scatter += (m - w.mean) * (m - w.mean);
+  }
+  w.standard_error = std::sqrt(scatter / (batches - 1) / batches);
+  return w;
+}
+}  // namespace
+
+// Steady: the mean kinetic energy and surface angle of the last full revolution agree with those
+// of the one before, within the settings' tolerances or within two standard errors of their
+// difference, whichever is larger. The error is the last revolution's, counted for both (had
+// the flow been steady, both would scatter alike), so that the start-up revolution's large
+// scatter cannot make it look like the revolution after it.
 bool Simulation::Impl::flow_is_steady() {
   Replay& r = *replay;
   const long index = static_cast<long>(rotated_revolutions());
   bool steady = false;
   if (index != r.revolution_index) {
-    if (r.revolution_index >= 0 && r.energy_count > 0) {
-      const double energy = r.energy_sum / r.energy_count;
-      const bool angle_valid = r.angle_count > r.energy_count / 2;
-      const double angle = angle_valid ? r.angle_sum / r.angle_count : 0.0;
-      if (r.previous_energy > 0) {
+    if (r.revolution_index >= 0 && !r.frame_energy.empty()) {
+      const WindowMean energy = window_mean(r.frame_energy), angle = window_mean(r.frame_angle);
+      const bool angle_valid = 2 * angle.samples > energy.samples;
+      r.log.push_back({energy.mean, energy.standard_error, angle.mean, angle.standard_error,
+                       angle_valid});
+      if (r.log.size() >= 2) {
+        const Simulation::RevolutionMeans& before = r.log[r.log.size() - 2];
+        const double allowance = 2.0 * std::sqrt(2.0);
         const bool energy_steady =
-            std::abs(energy / r.previous_energy - 1.0) < r.settings.steady_energy_tolerance;
+            std::abs(energy.mean - before.kinetic_energy_j) <
+            std::max(r.settings.steady_energy_tolerance * before.kinetic_energy_j,
+                     allowance * energy.standard_error);
         const bool angle_steady =
-            !angle_valid || !r.previous_angle_valid ||
-            std::abs(angle - r.previous_angle) < r.settings.steady_angle_tolerance_deg;
-        steady = energy_steady && angle_steady && angle_valid == r.previous_angle_valid;
+            !angle_valid || !before.angle_valid ||
+            std::abs(angle.mean - before.angle_deg) <
+                std::max(r.settings.steady_angle_tolerance_deg, allowance * angle.standard_error);
+        steady = energy_steady && angle_steady && angle_valid == before.angle_valid;
       }
-      r.previous_energy = energy, r.previous_angle = angle, r.previous_angle_valid = angle_valid;
     }
     r.revolution_index = index;
-    r.energy_sum = r.angle_sum = 0.0;
-    r.energy_count = r.angle_count = 0;
+    r.frame_energy.clear();
+    r.frame_angle.clear();
   }
-  r.energy_sum += kinetic_energy(), ++r.energy_count;
+  r.frame_energy.push_back(kinetic_energy());
   const FreeSurface f = fit_free_surface(*this, contacts_per_particle(*this));
-  if (f.valid) r.angle_sum += std::atan(std::abs(f.slope)) * 180.0 / M_PI, ++r.angle_count;
+  r.frame_angle.push_back(f.valid ? std::atan(std::abs(f.slope)) * 180.0 / M_PI : NAN);
   return steady;
 }
 
@@ -283,6 +323,10 @@ void Simulation::Impl::replay_transfer(long s) {
 
 Simulation::ReplayStatus Simulation::replay_status() const {
   return impl_->replay ? impl_->replay->status : ReplayStatus{};
+}
+
+std::vector<Simulation::RevolutionMeans> Simulation::steady_flow_log() const {
+  return impl_->replay ? impl_->replay->log : std::vector<RevolutionMeans>{};
 }
 
 }  // namespace scaleup::dem

@@ -47,13 +47,12 @@ struct Replay {
   ReplaySettings settings;
   Simulation::ReplayStatus status;
   long steps_per_revolution = 0;
-  // Steady-flow detection: per-revolution means of kinetic energy and surface angle.
+  // Steady-flow detection: the frames of the revolution under way (angle NaN where no surface
+  // was found) and the means of the finished ones.
   long revolution_index = -1;
-  double energy_sum = 0, angle_sum = 0;
-  int energy_count = 0, angle_count = 0;
-  double previous_energy = -1, previous_angle = 0;
-  bool previous_angle_valid = false;
+  std::vector<double> frame_energy, frame_angle;
   long waited_steps = 0;
+  std::vector<Simulation::RevolutionMeans> log;  // every finished revolution of the wait
   FlowRecording rec;
   // Replay position.
   long cursor = 0;                          // step within the recording

@@ -87,11 +87,16 @@ struct LiquidModel {
 // size), so liquid keeps travelling through the bed instead of repeating one orbit. Needs
 // liquid.mass_follows_liquid = false: the recorded flow must not depend on the liquid.
 struct ReplaySettings {
-  double record_revolutions = 2.0;         // K
+  double record_revolutions = 1.0;         // K
   int frames_per_revolution = 50;          // positions kept for samplers and observers
-  double steady_energy_tolerance = 0.1;    // |KE(rev n) / KE(rev n-1) - 1| below this ...
-  double steady_angle_tolerance_deg = 2.0; // ... and the mean surface angle within this
-  double max_wait_revolutions = 6.0;       // record from here even if not yet steady
+  // Steady: the mean kinetic energy and surface angle of revolution n agree with n-1's within
+  // these tolerances, or within two standard errors of the difference where that is larger.
+  double steady_energy_tolerance = 0.1;    // relative
+  double steady_angle_tolerance_deg = 2.0;
+  // Record from here even if not yet steady (the report says so). Table 2's plant slice slumps
+  // on its smooth wall: its mean kinetic energy still fell 26 % from the second revolution to the
+  // third, and each more revolution of waiting costs three minutes there (README, "Replay").
+  double max_wait_revolutions = 3.0;
 };
 
 // How water contents are sampled for an RSD (Sec. 4.1 and 5).
@@ -294,6 +299,13 @@ class Simulation {
     double mean_match_distance_m = 0;        // of the last re-identification
   };
   ReplayStatus replay_status() const;
+  // The wait for steady flow, one row per finished revolution: the means its test compared.
+  struct RevolutionMeans {
+    double kinetic_energy_j = 0, kinetic_energy_error_j = 0;  // mean and its standard error
+    double angle_deg = 0, angle_error_deg = 0;  // surface angle; meaningless unless angle_valid
+    bool angle_valid = false;  // a surface was found in more than half the revolution's frames
+  };
+  std::vector<RevolutionMeans> steady_flow_log() const;
 
   struct Impl;  // defined in the library's private sources
 
