@@ -158,3 +158,25 @@ TEST_CASE("the dynamic angle of repose grows with the drum speed", "[dem][bed][r
     CHECK(a < 60.0);
   }
 }
+
+TEST_CASE("a slice narrower than the skin rule wants gets a thinner skin, not a refusal",
+          "[dem][bed]") {
+  // In a 1 m drum the skin rule asks for 0.5 d (12 steps at sqrt(g D)), a contact distance of
+  // 1.5 d; a periodic slice 2.6 d long holds only 1.3 of them, and the list needs two.
+  Scene s;
+  s.drum_diameter_m = 1.0;
+  s.particle_size.mean_m = 4e-3;
+  s.drum_length_m = 2.6 * s.particle_size.mean_m;
+  s.axial_boundary = AxialBoundary::periodic;
+  s.particle_count = 60;
+  s.speed_rad_per_s = 1.0;
+  s.settle_max_s = 0.05;
+  Simulation sim(s);
+  sim.settle();
+  sim.step(200);
+  CHECK(sim.neighbour_rebuilds() > 0);
+  for (std::size_t i = 0; i < sim.size(); ++i) CHECK(std::isfinite(sim.positions()[i].sum()));
+  // What cannot hold one contact distance and a skin is still refused, with the reason.
+  s.drum_length_m = 1.9 * s.particle_size.mean_m;
+  CHECK_THROWS_WITH(Simulation(s), Catch::Contains("periodic slice shorter"));
+}
