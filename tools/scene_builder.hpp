@@ -23,8 +23,9 @@ struct Fidelity {
   std::optional<double> particle_diameter_m;  // the same coarse-grained d at every scale
   std::optional<double> diameter_ratio;       // D/d kept equal across scales instead
   std::optional<double> extra_revolutions;    // after the end of spray; default 10 % of it
-  // Time step / Rayleigh time. 0.35: the fastest setting of bench/fidelity.json's Pareto front
-  // within the direct run's replicate noise at both scales (1.75x fewer steps than 0.2).
+  // Time step / Rayleigh time. 0.35: within the direct run's replicate noise at both scales in
+  // bench/fidelity.json (1.75x fewer steps than 0.2), with room below the 0.5 bound that the
+  // stability tests allow (0.5 was within too, at no room).
   double rayleigh_fraction = 0.35;
   double shear_modulus_scale = 1.0;           // softer contacts: G x this, dt ~ G^-1/2
   std::optional<double> replay_revolutions;   // record K revolutions of steady flow, replay

@@ -1,0 +1,51 @@
+// Does particle order in memory matter? The same bed (the Table 3 small slice, cdt rolling,
+// 0.3 s into the rotation) is stepped twice from identical states: once in the filling's order,
+// which is sorted in space, and once shuffled at random, the worst order a mixed bed can reach.
+// Their ratio bounds what sorting the particles at rebuilds could gain (README, "Speed").
+//   cmake --build build --target bench && ./build/bench/bench_order [steps] [particles]
+#include "scaleup/dem.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+using namespace scaleup::dem;
+
+int main(int argc, char** argv) {
+  const long steps = argc > 1 ? std::atol(argv[1]) : 2000;
+  Scene s;
+  s.drum_diameter_m = 0.10;
+  s.drum_length_m = 0.04;
+  s.axial_boundary = AxialBoundary::periodic;
+  s.speed_rad_per_s = 12.7 * 2.0 * M_PI / 60.0;
+  s.particle_size.mean_m = 2.5e-3;
+  s.particle_count = argc > 2 ? std::atol(argv[2]) : 8000;
+  s.settle_max_s = 0.6;
+  s.rolling_model = RollingModel::cdt;
+  Simulation sim(s);
+  sim.settle();
+  sim.step(static_cast<long>(0.3 / sim.time_step().time_step_s));
+  std::vector<ParticleState> sorted(sim.size());
+  for (std::size_t i = 0; i < sim.size(); ++i)
+    sorted[i] = {sim.positions()[i], sim.velocities()[i], sim.angular_velocities()[i],
+                 sim.radii()[i], 0.0};
+  std::vector<ParticleState> shuffled = sorted;
+  std::mt19937 rng(3);
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  double best[2] = {0, 0};
+  for (int round = 0; round < 3; ++round)
+    for (int k = 0; k < 2; ++k) {
+      Simulation run(s, k == 0 ? sorted : shuffled);
+      run.set_threads(1);
+      const auto a = std::chrono::steady_clock::now();
+      run.step(steps);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+      best[k] = std::max(best[k], static_cast<double>(steps) * run.size() / wall);
+    }
+  std::printf("%zu particles, 1 thread, best of 3: filling order %.2f M, shuffled %.2f M "
+              "particle-steps/s; ratio %.2f\n",
+              sim.size(), best[0] / 1e6, best[1] / 1e6, best[0] / best[1]);
+  return 0;
+}
