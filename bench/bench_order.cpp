@@ -3,7 +3,7 @@
 // which is sorted in space, and once shuffled at random, the worst order a mixed bed can reach.
 // Their ratio bounds what sorting the particles at rebuilds could gain (README, "Speed").
 //   cmake --build build --target bench && ./build/bench/bench_order [steps] [particles]
-#include "scaleup/dem.hpp"
+#include "table3_slice.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -15,14 +15,7 @@ using namespace scaleup::dem;
 
 int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::atol(argv[1]) : 2000;
-  Scene s;
-  s.drum_diameter_m = 0.10;
-  s.drum_length_m = 0.04;
-  s.axial_boundary = AxialBoundary::periodic;
-  s.speed_rad_per_s = 12.7 * 2.0 * M_PI / 60.0;
-  s.particle_size.mean_m = 2.5e-3;
-  s.particle_count = argc > 2 ? std::atol(argv[2]) : 8000;
-  s.settle_max_s = 0.6;
+  Scene s = table3_small_slice(argc > 2 ? std::atol(argv[2]) : 8000);
   s.rolling_model = RollingModel::cdt;
   Simulation sim(s);
   sim.settle();

@@ -3,7 +3,7 @@
 // per second at 1 and 2 threads, measured in one run on the same settled bed. The third argument
 // picks the rolling model: epsd_type_a (default) or cdt (LIGGGHTS', for bench/liggghts_compare.sh).
 //   cmake --build build --target bench && ./build/bench/bench_slice [steps] [particles] [model]
-#include "scaleup/dem.hpp"
+#include "table3_slice.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -14,14 +14,7 @@ using namespace scaleup::dem;
 
 int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::atol(argv[1]) : 4000;
-  Scene s;
-  s.drum_diameter_m = 0.10;
-  s.drum_length_m = 0.04;
-  s.axial_boundary = AxialBoundary::periodic;
-  s.speed_rad_per_s = 12.7 * 2.0 * M_PI / 60.0;
-  s.particle_size.mean_m = 2.5e-3;
-  s.particle_count = argc > 2 ? std::atol(argv[2]) : 8000;
-  s.settle_max_s = 0.6;
+  Scene s = table3_small_slice(argc > 2 ? std::atol(argv[2]) : 8000);
   if (argc > 3 && std::strcmp(argv[3], "cdt") == 0) s.rolling_model = RollingModel::cdt;
   Simulation sim(s);
   const auto t0 = std::chrono::steady_clock::now();
