@@ -74,7 +74,7 @@ void replay_fields(IO& io, R& r) {
 template <class IO>
 void NeighbourList::state(IO& io) {
   io.vector(row_start); io.vector(partner); io.vector(image); io.vector(shear); io.vector(touching);
-  io.vector(slot); io.vector(partner_force); io.vector(partner_torque); io.vector(partner_rolling);
+  io.vector(partner_force); io.vector(partner_torque); io.vector(partner_rolling);
   io.vector(in_start); io.vector(in_pair); io.value(origin_); io.value(cell_m_); io.value(cell_z_);
   io.value(nx_); io.value(ny_); io.value(nz_); io.vector(cell_start_); io.vector(cell_items_);
   io.vector(cell_of_); io.vector(x_at_build_); io.value(rebuilds_);

@@ -91,11 +91,11 @@ void force_pass(Simulation::Impl& s) {
       const double reach = ri + rj;
       const double dist2 = d.squaredNorm();
       if (dist2 >= reach * reach) {
-        if (nl.touching[k]) {  // the contact just ended: clear its history and partner slot
+        if (nl.touching[k]) {  // the contact just ended: clear its history and what it gave the partner
           if constexpr (Friction) nl.shear[k].setZero();
-          if constexpr (PairTorque) nl.partner_torque[nl.slot[k]].setZero();
-          nl.partner_force[nl.slot[k]].setZero();
-          if constexpr (Rolling == Roll::type_a) nl.partner_rolling[nl.slot[k]] = 0.0;
+          if constexpr (PairTorque) nl.partner_torque[k].setZero();
+          nl.partner_force[k].setZero();
+          if constexpr (Rolling == Roll::type_a) nl.partner_rolling[k] = 0.0;
           nl.touching[k] = 0;
         }
         continue;
@@ -111,24 +111,23 @@ void force_pass(Simulation::Impl& s) {
                                                       mi * mj / (mi + mj), nrm, v_rel,
                                                       (vi_end - p.v_end[j]).dot(nrm), nl.shear[k], dt);
       fi += cf.force;
-      const int slot = nl.slot[k];
-      nl.partner_force[slot] = -cf.force;
+      nl.partner_force[k] = -cf.force;
       if constexpr (Friction) {
         const Vec3 lever = nrm.cross(cf.force - cf.normal * nrm);
         ti -= a_i * lever;
-        nl.partner_torque[slot] = -a_j * lever;
+        nl.partner_torque[k] = -a_j * lever;
       }
       if constexpr (Rolling == Roll::cdt) {
         const Vec3 tau = cdt_torque(pc.rolling, elastic_normal_force(cf, overlap), r_red,
                                     wi - p.w[j], nrm);
         ti -= tau;
-        if constexpr (Friction) nl.partner_torque[slot] += tau;
-        else nl.partner_torque[slot] = tau;
+        if constexpr (Friction) nl.partner_torque[k] += tau;
+        else nl.partner_torque[k] = tau;
       }
       if constexpr (Rolling == Roll::type_a) {
         const double moment = pc.rolling * std::abs(cf.normal);
         rolling_i += moment * ri;
-        nl.partner_rolling[slot] = moment * rj;
+        nl.partner_rolling[k] = moment * rj;
       }
       nl.touching[k] = nl.touching[k] ? 1 : 3;  // bit 1: the contact began in this pass
       ++pairs_touching;
@@ -172,9 +171,10 @@ void force_pass(Simulation::Impl& s) {
     Vec3 fj = Vec3::Zero(), tj = Vec3::Zero();
     double rolling_j = 0.0;
     for (int q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) {
-      fj += nl.partner_force[q];
-      if constexpr (PairTorque) tj += nl.partner_torque[q];
-      if constexpr (Rolling == Roll::type_a) rolling_j += nl.partner_rolling[q];
+      const int k = nl.in_pair[q];
+      fj += nl.partner_force[k];
+      if constexpr (PairTorque) tj += nl.partner_torque[k];
+      if constexpr (Rolling == Roll::type_a) rolling_j += nl.partner_rolling[k];
     }
     p.f[j] += fj;
     if constexpr (PairTorque) p.torque[j] += tj;

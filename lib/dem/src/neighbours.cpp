@@ -186,12 +186,8 @@ void NeighbourList::rebuild(Particles& p) {
   for (std::size_t i = 0; i < n; ++i) in_start[i + 1] += in_start[i];
   in_pair.resize(npairs);
   cell_fill_.assign(in_start.begin(), in_start.end() - 1);
-  slot.resize(npairs);
   for (std::size_t i = 0; i < n; ++i)
-    for (int k = row_start[i]; k < row_start[i + 1]; ++k) {
-      slot[k] = cell_fill_[partner[k]]++;
-      in_pair[slot[k]] = k;
-    }
+    for (int k = row_start[i]; k < row_start[i + 1]; ++k) in_pair[cell_fill_[partner[k]]++] = k;
 
   x_at_build_ = p.x;
   ++rebuilds_;

@@ -39,15 +39,16 @@ class NeighbourList {
   std::vector<std::int8_t> image;  // z shift of j in units of L (periodic slice), -1, 0 or 1
   std::vector<Vec3> shear;         // tangential spring displacement of the pair (Eq. 10)
   std::vector<std::uint8_t> touching;
-  // What the pair does to its partner j, gathered after the pair pass (forces.cpp). It is stored
-  // at the pair's slot in the transposed rows, so that each particle's gather reads one
-  // contiguous run; slots of pairs not in contact hold zeros.
-  std::vector<int> slot;
+  // What the pair does to its partner j, stored at the pair (each thread writes only its own rows,
+  // contiguously: stored where j gathers them, the slots of a mixed bed's pairs interleave the
+  // threads' rows and the two cores fight over the cache lines, which cost a flowing 8000-particle
+  // slice half its second thread) and gathered after the pair pass (forces.cpp). Pairs not in
+  // contact hold zeros.
   std::vector<Vec3> partner_force;
   std::vector<Vec3> partner_torque;
   std::vector<double> partner_rolling;
-  // Transposed rows: in_start[j] .. in_start[j+1]-1 are the slots of the pairs whose partner is
-  // j, in pair order; in_pair maps a slot back to its pair.
+  // Transposed rows: in_start[j] .. in_start[j+1]-1 list, through in_pair, the pairs whose partner
+  // is j, in pair order, so that every particle's sum comes out in one order for any thread count.
   std::vector<int> in_start;
   std::vector<int> in_pair;
 
