@@ -39,11 +39,10 @@ class NeighbourList {
   std::vector<std::int8_t> image;  // z shift of j in units of L (periodic slice), -1, 0 or 1
   std::vector<Vec3> shear;         // tangential spring displacement of the pair (Eq. 10)
   std::vector<std::uint8_t> touching;
-  // What the pair does to its partner j, stored at the pair (each thread writes only its own rows,
-  // contiguously: stored where j gathers them, the slots of a mixed bed's pairs interleave the
-  // threads' rows and the two cores fight over the cache lines, which cost a flowing 8000-particle
-  // slice half its second thread) and gathered after the pair pass (forces.cpp). Pairs not in
-  // contact hold zeros.
+  // What the pair does to its partner j, stored at the pair and gathered after the pair pass
+  // (forces.cpp); pairs not in contact hold zeros. Stored at the pair, each thread writes only its
+  // own rows: stored where j gathers them, a mixed bed's pairs would interleave the threads' writes
+  // on shared cache lines (that cost a flowing 8000-particle slice its second thread's gain).
   std::vector<Vec3> partner_force;
   std::vector<Vec3> partner_torque;
   std::vector<double> partner_rolling;
