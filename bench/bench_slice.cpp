@@ -2,13 +2,16 @@
 // d = 2.5 mm, 8000 particles, 12.7 rpm, Table 1 material, rolling friction on): particle-steps
 // per second at 1 and 2 threads, measured in one run on the same settled bed. The third argument
 // picks the rolling model: epsd_type_a (default) or cdt (LIGGGHTS', for bench/liggghts_compare.sh).
-//   cmake --build build --target bench && ./build/bench/bench_slice [steps] [particles] [model]
+// A fourth argument names a checkpoint: loaded when it exists, else written after settling, so
+// that repeated measurements skip the minute of settling and start from one bed.
+//   cmake --build build --target bench && ./build/bench/bench_slice [steps] [particles] [model] [state]
 #include "table3_slice.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 
 using namespace scaleup::dem;
 
@@ -16,11 +19,16 @@ int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::atol(argv[1]) : 4000;
   Scene s = table3_small_slice(argc > 2 ? std::atol(argv[2]) : 8000);
   if (argc > 3 && std::strcmp(argv[3], "cdt") == 0) s.rolling_model = RollingModel::cdt;
-  Simulation sim(s);
+  const char* state = argc > 4 ? argv[4] : nullptr;
   const auto t0 = std::chrono::steady_clock::now();
-  const bool settled = sim.settle();
+  bool settled = true;
+  Simulation sim = state && std::ifstream(state) ? Simulation::load_checkpoint(s, state) : Simulation(s);
+  if (sim.steps() == 0) {
+    settled = sim.settle();
+    sim.step(static_cast<long>(0.3 / sim.time_step().time_step_s));  // let the bed start rolling
+    if (state) sim.save_checkpoint(state);
+  }
   const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  sim.step(static_cast<long>(0.3 / sim.time_step().time_step_s));  // let the bed start rolling
   std::printf("rolling model %s\n", s.rolling_model == RollingModel::cdt ? "cdt" : "epsd_type_a");
   std::printf("particles %zu  dt %.3e s (%.2f T_R)  settled %s in %.2f s simulated, %.1f s wall\n",
               sim.size(), sim.time_step().time_step_s, sim.time_step().rayleigh_fraction,
