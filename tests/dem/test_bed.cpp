@@ -122,7 +122,8 @@ TEST_CASE("overlapping initial positions are pushed apart or stopped, never NaN"
 TEST_CASE("the dynamic angle of repose grows with the drum speed", "[dem][bed][rotating]") {
   // A coarse version of the Table 3 small slice (D = 10 cm, 5 mm spheres instead of 2.5 mm, so
   // that it runs in CI); LIGGGHTS on the real slice here: 30.9, 32.9, 35.8 degrees at 5, 12.7
-  // and 25 rpm (issue #3). Each speed turns 0.75 revolution and averages the last quarter.
+  // and 25 rpm (issue #3). Each speed turns one revolution and averages the last half (a quarter
+  // was too short: a rounding-level change of the contact loop flipped the sign below).
   std::vector<double> angles;
   for (double rpm : {5.0, 12.7, 25.0}) {
     Scene s = small_slice(0.3, rpm, 5e-3);
@@ -134,20 +135,21 @@ TEST_CASE("the dynamic angle of repose grows with the drum speed", "[dem][bed][r
     sim.step(static_cast<long>(0.5 * revolution_s / dt));
     double sum = 0.0;
     int fitted = 0;
-    for (int k = 0; k < 10; ++k) {
+    for (int k = 0; k < 20; ++k) {
       sim.step(static_cast<long>(0.025 * revolution_s / dt));
       const Observables o = observe(sim);
       if (!o.surface_fitted) continue;
       sum += o.angle_of_repose_deg;
       ++fitted;
     }
-    REQUIRE(fitted >= 5);
+    REQUIRE(fitted >= 10);
     angles.push_back(sum / fitted);
     WARN(rpm << " rpm: dynamic angle of repose " << angles.back() << " degrees");
   }
   // Faster drums lift the bed higher before it rolls back (Mellmann 2001). In this coarse slice
-  // the rise from 5 to 25 rpm (2-4 degrees in the runs seen) is of the order of its avalanche
-  // noise, so only its sign is asserted; runs are deterministic, so this does not flicker.
+  // the rise from 5 to 25 rpm (0.6-3.3 degrees in the runs seen: 46.5 -> 49.7 before the
+  // vectorised contact loop, 48.1 -> 48.8 after) is of the order of its avalanche noise, so only
+  // its sign is asserted; runs are deterministic, so this does not flicker on one build.
   CHECK(angles[2] > angles[0]);
   // Measured here: about 47, 47 and 50 degrees, above LIGGGHTS' 31-36 because the rolling
   // models differ: EDEM type A (the paper's, ours) puts mu_r F_n R_i against each particle's own

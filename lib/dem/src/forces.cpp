@@ -1,9 +1,10 @@
 // The force pass: every listed pair and every wall contact, with the terms a scene does not use
 // compiled out (no friction -> no tangential history, mu_r = 0 -> no rolling term, periodic
 // slice -> no end walls; Scene::skip turns each back on, doing nothing, to measure it). Pairs are
-// visited by rows of i; what a pair does to its partner j is stored with the pair and gathered
-// afterwards, so no two threads write one particle and the sums come out in the same order for
-// any thread count (bit-identical runs).
+// computed by blocks of rows (pair_kernel.hpp); what a pair does to each of its two particles is
+// stored with the pair and summed afterwards, so no two threads write one particle and the sums
+// come out in the same order for any thread count (bit-identical runs).
+#include "pair_kernel.hpp"
 #include "simulation_impl.hpp"
 
 #include <algorithm>
@@ -12,10 +13,6 @@
 
 namespace scaleup::dem {
 namespace {
-
-// Which rolling term the pass compiles in: type A sums a moment per particle that the kick applies
-// (it must see the whole step's spin to stop it without reversing it); cdt is a torque per contact.
-enum class Roll { none, type_a, cdt };
 
 // LIGGGHTS' cdt torque on i: mu_r F_el R* along the relative spin, its normal (torsion) part
 // removed after scaling, as rolling_model_cdt.h does (so a spin partly about the normal meets
@@ -61,6 +58,7 @@ template <bool Friction, Roll Rolling>
 template <bool Friction, Roll Rolling, bool Periodic, bool EndWalls>
 void force_pass(Simulation::Impl& s) {
   constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
+  constexpr std::size_t block = 256;  // rows per contact batch
   Particles& p = s.p;
   NeighbourList& nl = s.neighbours;
   const ContactConstants pc = s.particle_contact;
@@ -71,114 +69,81 @@ void force_pass(Simulation::Impl& s) {
   const double omega = s.drum_speed;
   const double end_lo = s.end_wall_lo, end_hi = s.end_wall_hi;
   const std::size_t n = p.size();
+  const std::size_t blocks = (n + block - 1) / block;
   double worst = 0.0;
   long pairs_touching = 0, walls_touching = 0;
 
-  // Interleaved chunks: particles are numbered bottom-up from the filling, and the bed's lower
-  // half has more contacts than its surface, so halves would leave one thread waiting.
-#pragma omp parallel for num_threads(s.thread_count) if (n >= parallel_threshold) \
-    schedule(static, 256) reduction(max : worst) reduction(+ : pairs_touching, walls_touching)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = p.x[i], vi = p.v[i], wi = p.w[i], vi_end = p.v_end[i];
-    const double ri = p.radius[i], mi = p.mass[i];
-    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-    double rolling_i = 0.0;
-    for (int k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
-      const int j = nl.partner[k];
-      Vec3 d = xi - p.x[j];
-      if constexpr (Periodic) d.z() -= nl.image[k] * length;
-      const double rj = p.radius[j];
-      const double reach = ri + rj;
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= reach * reach) {
-        if (nl.touching[k]) {  // the contact just ended: clear its history and what it gave the partner
-          if constexpr (Friction) nl.shear[k].setZero();
-          if constexpr (PairTorque) nl.partner_torque[k].setZero();
-          nl.partner_force[k].setZero();
-          if constexpr (Rolling == Roll::type_a) nl.partner_rolling[k] = 0.0;
-          nl.touching[k] = 0;
+#pragma omp parallel num_threads(s.thread_count) if (n >= parallel_threshold) reduction(max : worst) \
+    reduction(+ : pairs_touching, walls_touching)
+  {
+    // Blocks of rows interleave over the threads: particles are numbered bottom-up from the
+    // filling, and the bed's lower half has more contacts than its surface, so halves would leave
+    // one thread waiting. The blocks are the same for any thread count, and so are the results.
+#pragma omp for schedule(static, 1)
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      const std::size_t lo = blk * block, hi = std::min(n, lo + block);
+      const PairPassTotals pairs =
+          compute_pairs<Friction, Rolling, Periodic>(pc, p, nl, length, dt, nl.row_start[lo], nl.row_start[hi]);
+      worst = std::max(worst, pairs.worst_overlap);
+      pairs_touching += pairs.touching;
+
+      for (std::size_t i = lo; i < hi; ++i) {
+        const Vec3 xi = p.x[i], vi = p.v[i], wi = p.w[i], vi_end = p.v_end[i];
+        const double ri = p.radius[i], mi = p.mass[i];
+        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+        double rolling_i = 0.0;
+        for (int k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
+          fi += nl.own_force[k];
+          if constexpr (PairTorque) ti += nl.own_torque[k];
+          if constexpr (Rolling == Roll::type_a) rolling_i += nl.own_rolling[k];
         }
-        continue;
+        WallOut wall;
+        const double r2 = xi.x() * xi.x() + xi.y() * xi.y();
+        const double inner = drum_r - ri;
+        if (r2 > inner * inner) {
+          const double r = std::sqrt(r2);
+          const Vec3 nrm(-xi.x() / r, -xi.y() / r, 0.0);
+          wall_contact<Friction, Rolling>(wc, r - inner, nrm, xi, vi, vi_end, wi, ri, mi, omega,
+                                          s.wall_shear[i], dt, wall);
+        } else if constexpr (Friction) {
+          s.wall_shear[i].setZero();
+        }
+        if constexpr (EndWalls) {
+          // end_lo/end_hi are 0 and L, or -+infinity when a periodic slice runs the general path:
+          // run-time values, so that the tests are really made there.
+          const double low = ri - (xi.z() - end_lo), high = xi.z() + ri - end_hi;
+          if (low > 0.0)
+            wall_contact<Friction, Rolling>(wc, low, Vec3::UnitZ(), xi, vi, vi_end, wi, ri, mi, omega,
+                                            s.end_shear[i], dt, wall);
+          else if (high > 0.0)
+            wall_contact<Friction, Rolling>(wc, high, -Vec3::UnitZ(), xi, vi, vi_end, wi, ri, mi, omega,
+                                            s.end_shear[i], dt, wall);
+          else if constexpr (Friction)
+            s.end_shear[i].setZero();
+        }
+        walls_touching += wall.contacts;
+        worst = std::max(worst, wall.overlap_fraction);
+        p.f[i] = fi + wall.force;
+        p.torque[i] = ti + wall.torque;
+        if constexpr (Rolling == Roll::type_a) p.rolling[i] = rolling_i + wall.rolling;
       }
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = d / dist;
-      const double overlap = reach - dist;
-      const double mj = p.mass[j];
-      const double r_red = ri * rj / reach;
-      const double a_i = ri - 0.5 * overlap, a_j = rj - 0.5 * overlap;
-      const Vec3 v_rel = vi - p.v[j] - (a_i * wi + a_j * p.w[j]).cross(nrm);
-      const ContactForce cf = hertz_mindlin<Friction>(pc, overlap, r_red,
-                                                      mi * mj / (mi + mj), nrm, v_rel,
-                                                      (vi_end - p.v_end[j]).dot(nrm), nl.shear[k], dt);
-      fi += cf.force;
-      nl.partner_force[k] = -cf.force;
-      if constexpr (Friction) {
-        const Vec3 lever = nrm.cross(cf.force - cf.normal * nrm);
-        ti -= a_i * lever;
-        nl.partner_torque[k] = -a_j * lever;
-      }
-      if constexpr (Rolling == Roll::cdt) {
-        const Vec3 tau = cdt_torque(pc.rolling, elastic_normal_force(cf, overlap), r_red,
-                                    wi - p.w[j], nrm);
-        ti -= tau;
-        if constexpr (Friction) nl.partner_torque[k] += tau;
-        else nl.partner_torque[k] = tau;
-      }
-      if constexpr (Rolling == Roll::type_a) {
-        const double moment = pc.rolling * std::abs(cf.normal);
-        rolling_i += moment * ri;
-        nl.partner_rolling[k] = moment * rj;
-      }
-      nl.touching[k] = nl.touching[k] ? 1 : 3;  // bit 1: the contact began in this pass
-      ++pairs_touching;
-      worst = std::max(worst, overlap / std::min(ri, rj));
     }
 
-    WallOut wall;
-    const double r2 = xi.x() * xi.x() + xi.y() * xi.y();
-    const double inner = drum_r - ri;
-    if (r2 > inner * inner) {
-      const double r = std::sqrt(r2);
-      const Vec3 nrm(-xi.x() / r, -xi.y() / r, 0.0);
-      wall_contact<Friction, Rolling>(wc, r - inner, nrm, xi, vi, vi_end, wi, ri, mi, omega,
-                                      s.wall_shear[i], dt, wall);
-    } else if constexpr (Friction) {
-      s.wall_shear[i].setZero();
+    // Gather what each particle received as a partner, in pair order.
+#pragma omp for schedule(static)
+    for (std::size_t j = 0; j < n; ++j) {
+      Vec3 fj = Vec3::Zero(), tj = Vec3::Zero();
+      double rolling_j = 0.0;
+      for (int q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) {
+        const int k = nl.in_pair[q];
+        fj += nl.partner_force[k];
+        if constexpr (PairTorque) tj += nl.partner_torque[k];
+        if constexpr (Rolling == Roll::type_a) rolling_j += nl.partner_rolling[k];
+      }
+      p.f[j] += fj;
+      if constexpr (PairTorque) p.torque[j] += tj;
+      if constexpr (Rolling == Roll::type_a) p.rolling[j] += rolling_j;
     }
-    if constexpr (EndWalls) {
-      // end_lo/end_hi are 0 and L, or -+infinity when a periodic slice runs the general path:
-      // run-time values, so that the tests are really made there.
-      const double low = ri - (xi.z() - end_lo), high = xi.z() + ri - end_hi;
-      if (low > 0.0)
-        wall_contact<Friction, Rolling>(wc, low, Vec3::UnitZ(), xi, vi, vi_end, wi, ri, mi, omega,
-                                        s.end_shear[i], dt, wall);
-      else if (high > 0.0)
-        wall_contact<Friction, Rolling>(wc, high, -Vec3::UnitZ(), xi, vi, vi_end, wi, ri, mi, omega,
-                                        s.end_shear[i], dt, wall);
-      else if constexpr (Friction)
-        s.end_shear[i].setZero();
-    }
-    walls_touching += wall.contacts;
-    worst = std::max(worst, wall.overlap_fraction);
-    p.f[i] = fi + wall.force;
-    p.torque[i] = ti + wall.torque;
-    if constexpr (Rolling == Roll::type_a) p.rolling[i] = rolling_i + wall.rolling;
-  }
-
-  // Gather what each particle received as a partner, in pair order.
-#pragma omp parallel for num_threads(s.thread_count) if (n >= parallel_threshold) schedule(static)
-  for (std::size_t j = 0; j < n; ++j) {
-    Vec3 fj = Vec3::Zero(), tj = Vec3::Zero();
-    double rolling_j = 0.0;
-    for (int q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) {
-      const int k = nl.in_pair[q];
-      fj += nl.partner_force[k];
-      if constexpr (PairTorque) tj += nl.partner_torque[k];
-      if constexpr (Rolling == Roll::type_a) rolling_j += nl.partner_rolling[k];
-    }
-    p.f[j] += fj;
-    if constexpr (PairTorque) p.torque[j] += tj;
-    if constexpr (Rolling == Roll::type_a) p.rolling[j] += rolling_j;
   }
   s.max_overlap_last = worst;
   s.max_overlap_seen = std::max(s.max_overlap_seen, worst);

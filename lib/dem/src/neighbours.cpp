@@ -144,10 +144,14 @@ void NeighbourList::rebuild(Particles& p) {
   }
   for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
   const std::size_t npairs = row_start[n];
+  row.resize(npairs);
   partner.resize(npairs);
   image.resize(npairs);
   shear.assign(npairs, Vec3::Zero());
   touching.assign(npairs, 0);
+  own_force.assign(npairs, Vec3::Zero());
+  own_torque.assign(npairs, Vec3::Zero());
+  own_rolling.assign(npairs, 0.0);
   partner_force.assign(npairs, Vec3::Zero());
   partner_torque.assign(npairs, Vec3::Zero());
   partner_rolling.assign(npairs, 0.0);
@@ -157,6 +161,7 @@ void NeighbourList::rebuild(Particles& p) {
   for (std::size_t i = 0; i < n; ++i) {
     int k = row_start[i];
     visit_row(i, [&](int j, int s) {
+      row[k] = static_cast<int>(i);
       partner[k] = j;
       image[k] = static_cast<std::int8_t>(s);
       ++k;

@@ -1,0 +1,169 @@
+// The particle-particle contacts of a run of listed pairs, as one flat loop the compiler
+// vectorises (8 pairs per AVX-512 instruction; 4 with AVX2). Every listed pair goes through the
+// same instructions, touching or not, and a select keeps the result only where the spheres
+// overlap: a row holds two or three contacts, too few to fill a vector, and a list of only the
+// touching pairs would have to be built by a branch per pair. Everything indexed by pair is read
+// and written contiguously; only the two particles' states are gathered.
+// The law is hertz_mindlin's (contact_law.hpp) with each `if` there a select here; it runs 1.3x
+// faster than the scalar loop over rows it replaced (bench_slice, 8000 particles, one thread).
+#pragma once
+
+#include "contact_law.hpp"
+#include "neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace scaleup::dem {
+
+// Which rolling term the pass compiles in: type A sums a moment per particle that the kick applies
+// (it must see the whole step's spin to stop it without reversing it); cdt is a torque per contact.
+enum class Roll { none, type_a, cdt };
+
+struct PairPassTotals {
+  double worst_overlap = 0.0;  // largest delta / R_min among the touching pairs
+  long touching = 0;
+};
+
+// Pairs k_lo .. k_hi-1: forces and torques on i into own_force/own_torque/own_rolling, on the
+// partner into partner_*, all zero for pairs not in contact; updates shear and touching.
+// Three doubles that the vectoriser sees through: Eigen's Vec3 copies, made conditional by a
+// select, stay whole-object moves that GCC 12 will not turn into masked vector operations.
+struct V3 {
+  double x, y, z;
+};
+// Vec3 arrays as flat doubles (Eigen stores a Vector3d as three contiguous doubles), indexed so
+// that the vectoriser sees a base plus a scaled index and can gather.
+static_assert(sizeof(Vec3) == 3 * sizeof(double));
+[[gnu::always_inline]] inline const double* flat(const std::vector<Vec3>& a) { return a.data()->data(); }
+[[gnu::always_inline]] inline double* flat(std::vector<Vec3>& a) { return a.data()->data(); }
+[[gnu::always_inline]] inline V3 load(const double* a, int i) { return {a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
+[[gnu::always_inline]] inline void store(double* a, int i, const V3& b) {
+  a[3 * i] = b.x, a[3 * i + 1] = b.y, a[3 * i + 2] = b.z;
+}
+[[gnu::always_inline]] inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+[[gnu::always_inline]] inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+[[gnu::always_inline]] inline V3 operator*(double s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+[[gnu::always_inline]] inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+[[gnu::always_inline]] inline V3 cross(const V3& a, const V3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Pairs k_lo .. k_hi-1: forces and torques on i into own_force/own_torque/own_rolling, on the
+// partner into partner_*, all zero for pairs not in contact; updates shear and touching.
+template <bool Friction, Roll Rolling, bool Periodic>
+PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, NeighbourList& nl, double length,
+                             double dt, int k_lo, int k_hi) {
+  constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
+  // sqrt(S_t m*) = sqrt(4 G*/E*) sqrt(S_n m*): S_t / S_n = 8 G* / 2 E* at one root (Eqs. 6, 10).
+  const double shear_damping_ratio = std::sqrt(4.0 * c.shear_modulus / c.modulus);
+  const double modulus = c.modulus, shear_modulus = c.shear_modulus, damping = c.damping;
+  const double friction = c.friction, rolling = c.rolling;
+  const double* x = flat(p.x);
+  const double* v = flat(p.v);
+  const double* v_end = flat(p.v_end);
+  const double* w = flat(p.w);
+  const double* radius = p.radius.data();
+  const double* mass = p.mass.data();
+  const int* row = nl.row.data();
+  const int* partner = nl.partner.data();
+  const std::int8_t* image = nl.image.data();
+  std::uint8_t* touching = nl.touching.data();
+  double* shear = flat(nl.shear);
+  double* own_force = flat(nl.own_force);
+  double* own_torque = flat(nl.own_torque);
+  double* own_rolling = nl.own_rolling.data();
+  double* partner_force = flat(nl.partner_force);
+  double* partner_torque = flat(nl.partner_torque);
+  double* partner_rolling = nl.partner_rolling.data();
+  double worst = 0.0;
+  long count = 0;
+
+#pragma omp simd reduction(max : worst) reduction(+ : count)
+  for (int k = k_lo; k < k_hi; ++k) {
+    const int i = row[k], j = partner[k];
+    V3 d = load(x, i) - load(x, j);
+    if constexpr (Periodic) d.z -= image[k] * length;
+    const double ri = radius[i], rj = radius[j];
+    const double reach = ri + rj;
+    const double dist2 = dot(d, d);
+    const bool touch = dist2 < reach * reach;
+    // Pairs apart get a zero overlap, so that nothing below is a NaN that a select must hide.
+    const double dist = std::sqrt(dist2);
+    const V3 nrm = (1.0 / dist) * d;
+    const double overlap = touch ? reach - dist : 0.0;
+    const double on = touch ? 1.0 : 0.0;  // what a pair apart keeps of the results below
+    const double mi = mass[i], mj = mass[j];
+    const double r_red = ri * rj / reach;
+    const double m_red = mi * mj / (mi + mj);
+    const double a_i = ri - 0.5 * overlap, a_j = rj - 0.5 * overlap;
+    const V3 wi = load(w, i), wj = load(w, j);
+    const V3 v_rel = load(v, i) - load(v, j) - cross(a_i * wi + a_j * wj, nrm);
+    const double v_n_end = dot(load(v_end, i) - load(v_end, j), nrm);
+    // Normal: Hertz spring and damping (contact_law.hpp).
+    const double root = std::sqrt(r_red * overlap);
+    const double s_n = 2.0 * modulus * root;
+    const double damping_n = damping * std::sqrt(s_n * m_red);
+    const double f_n = (2.0 / 3.0) * s_n * overlap - damping_n * v_n_end;
+    V3 f = f_n * nrm;
+    V3 t_i{0.0, 0.0, 0.0}, t_j{0.0, 0.0, 0.0};
+    if constexpr (Friction) {
+      const double v_n = dot(v_rel, nrm);
+      const V3 v_t = v_rel - v_n * nrm;
+      // The spring turned into the current tangent plane at its length, then stretched (Eq. 10).
+      V3 s = load(shear, k);
+      const double before = dot(s, s);
+      s = s - dot(s, nrm) * nrm;
+      const double after = dot(s, s);
+      const double keep = (before > 0.0 && after > 0.0) ? std::sqrt(before / after) : 1.0;
+      s = keep * s + dt * v_t;
+      const double s_t = 8.0 * shear_modulus * root;
+      V3 f_t = (-s_t) * s - (shear_damping_ratio * damping_n) * v_t;
+      // Coulomb's cap: while sliding the spring is shortened to what the capped force holds.
+      const double cap = friction * std::abs(f_n);
+      const double f_t2 = dot(f_t, f_t);
+      const bool sliding = f_t2 > cap * cap;
+      const double capped = sliding ? cap / std::sqrt(f_t2) : 1.0;
+      f_t = capped * f_t;
+      const double back = -1.0 / s_t;
+      s.x = sliding ? back * f_t.x : s.x;
+      s.y = sliding ? back * f_t.y : s.y;
+      s.z = sliding ? back * f_t.z : s.z;
+      // A contact that ended forgets its history.
+      store(shear, k, on * s);
+      f = f + f_t;
+      const V3 lever = cross(nrm, f_t);
+      t_i = (-a_i) * lever;
+      t_j = (-a_j) * lever;
+    }
+    if constexpr (Rolling == Roll::cdt) {
+      // LIGGGHTS' cdt torque (forces.cpp, cdt_torque), the zero-spin case as a select.
+      const V3 spin = wi - wj;
+      const double spin2 = dot(spin, spin);
+      const double elastic = overlap * s_n * (2.0 / 3.0);  // this order: see elastic_normal_force
+      const double scale = spin2 > 0.0 ? rolling * elastic * r_red / std::sqrt(spin2) : 0.0;
+      V3 tau = scale * spin;
+      tau = tau - dot(tau, nrm) * nrm;
+      t_i = t_i - tau;
+      t_j = t_j + tau;
+    }
+    store(own_force, k, on * f);
+    store(partner_force, k, (-on) * f);
+    if constexpr (PairTorque) {
+      store(own_torque, k, on * t_i);
+      store(partner_torque, k, on * t_j);
+    }
+    if constexpr (Rolling == Roll::type_a) {
+      const double moment = on * rolling * std::abs(f_n);
+      own_rolling[k] = moment * ri;
+      partner_rolling[k] = moment * rj;
+    }
+    // bit 0: in contact; bit 1: the contact began in this pass.
+    touching[k] = touch ? (touching[k] ? 1 : 3) : 0;
+    worst = std::max(worst, touch ? overlap / std::min(ri, rj) : 0.0);
+    count += touch;
+  }
+  return {worst, count};
+}
+
+}  // namespace scaleup::dem
