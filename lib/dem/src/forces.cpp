@@ -7,6 +7,8 @@
 #include "pair_kernel.hpp"
 #include "simulation_impl.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -76,11 +78,21 @@ void force_pass(Simulation::Impl& s) {
 #pragma omp parallel num_threads(s.thread_count) if (n >= parallel_threshold) reduction(max : worst) \
     reduction(+ : pairs_touching, walls_touching)
   {
-    // Blocks of rows interleave over the threads: particles are numbered bottom-up from the
-    // filling, and the bed's lower half has more contacts than its surface, so halves would leave
-    // one thread waiting. The blocks are the same for any thread count, and so are the results.
-#pragma omp for schedule(static, 1)
-    for (std::size_t blk = 0; blk < blocks; ++blk) {
+    // Each thread takes one contiguous run of blocks, cut where the listed pairs split evenly
+    // (the bed's lower half lists more pairs than its surface). Contiguous, so that a thread
+    // gathers mostly particles that it moved itself in the kick and drift (their halves): with
+    // the blocks interleaved over the threads, the cache lines crossed between the two cores in
+    // every pass, and 2 threads ran no faster than 1. The blocks, and so the results, are the
+    // same for any thread count.
+    const int team = omp_get_num_threads(), me = omp_get_thread_num();
+    const auto first_block = [&](int part) {
+      const long target = static_cast<long>(nl.pairs()) * part / team;
+      std::size_t b = 0;
+      while (b < blocks && nl.row_start[b * block] < target) ++b;
+      return part == team ? blocks : b;
+    };
+    const std::size_t my_end = first_block(me + 1);
+    for (std::size_t blk = first_block(me); blk < my_end; ++blk) {
       const std::size_t lo = blk * block, hi = std::min(n, lo + block);
       const PairPassTotals pairs =
           compute_pairs<Friction, Rolling, Periodic>(pc, p, nl, length, dt, nl.row_start[lo], nl.row_start[hi]);
@@ -129,6 +141,7 @@ void force_pass(Simulation::Impl& s) {
       }
     }
 
+#pragma omp barrier
     // Gather what each particle received as a partner, in pair order.
 #pragma omp for schedule(static)
     for (std::size_t j = 0; j < n; ++j) {
