@@ -92,10 +92,11 @@ void force_pass(Simulation::Impl& s) {
       return part == team ? blocks : b;
     };
     const std::size_t my_end = first_block(me + 1);
+    thread_local ContactList contacts;
     for (std::size_t blk = first_block(me); blk < my_end; ++blk) {
       const std::size_t lo = blk * block, hi = std::min(n, lo + block);
       const PairPassTotals pairs =
-          compute_pairs<Friction, Rolling, Periodic>(pc, p, nl, length, dt, nl.row_start[lo], nl.row_start[hi]);
+          compute_pairs<Friction, Rolling, Periodic>(pc, p, nl, length, dt, nl.row_start[lo], nl.row_start[hi], contacts);
       worst = std::max(worst, pairs.worst_overlap);
       pairs_touching += pairs.touching;
 

@@ -1,11 +1,11 @@
-// The particle-particle contacts of a run of listed pairs, as one flat loop the compiler
-// vectorises (8 pairs per AVX-512 instruction; 4 with AVX2). Every listed pair goes through the
-// same instructions, touching or not, and a select keeps the result only where the spheres
-// overlap: a row holds two or three contacts, too few to fill a vector, and a list of only the
-// touching pairs would have to be built by a branch per pair. Everything indexed by pair is read
-// and written contiguously; only the two particles' states are gathered.
-// The law is hertz_mindlin's (contact_law.hpp) with each `if` there a select here; it runs 1.3x
-// faster than the scalar loop over rows it replaced (bench_slice, 8000 particles, one thread).
+// The particle-particle contacts of a block of rows, in two loops: a scalar one lists the pairs
+// in contact without a branch per pair, and a flat loop over that list, which the compiler
+// vectorises (8 contacts per AVX-512 instruction; 4 with AVX2), computes them. A row holds two
+// or three contacts, too few to fill a vector; a block of 256 rows holds several hundred.
+// Running every listed pair through the vector loop instead, a select keeping only the touching
+// ones, cost 25 % on Table 2's plant slice, where the Verlet skin of 0.4 d lists many pairs that
+// do not touch (bench_skin). The law is hertz_mindlin's (contact_law.hpp), each `if` there a
+// select here.
 #pragma once
 
 #include "contact_law.hpp"
@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace scaleup::dem {
 
@@ -25,8 +26,6 @@ struct PairPassTotals {
   long touching = 0;
 };
 
-// Pairs k_lo .. k_hi-1: forces and torques on i into own_force/own_torque/own_rolling, on the
-// partner into partner_*, all zero for pairs not in contact; updates shear and touching.
 // Three doubles that the vectoriser sees through: Eigen's Vec3 copies, made conditional by a
 // select, stay whole-object moves that GCC 12 will not turn into masked vector operations.
 struct V3 {
@@ -49,11 +48,25 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
+// One thread's list of the pairs in contact in a block, kept between passes so that a pass
+// allocates nothing once it has grown; the periodic image's shift goes with it as a double
+// (GCC 12 cannot gather the int8 image through the list).
+struct ContactList {
+  std::vector<int> pair;
+  std::vector<double> z_shift;
+  void grow(int m) {
+    if (pair.size() >= static_cast<std::size_t>(m)) return;
+    pair.resize(m);
+    z_shift.resize(m);
+  }
+};
+
 // Pairs k_lo .. k_hi-1: forces and torques on i into own_force/own_torque/own_rolling, on the
-// partner into partner_*, all zero for pairs not in contact; updates shear and touching.
+// partner into partner_*, all zero for pairs not in contact (zeroed when the rebuild makes them,
+// and when a contact ends); updates shear and touching.
 template <bool Friction, Roll Rolling, bool Periodic>
 PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, NeighbourList& nl, double length,
-                             double dt, int k_lo, int k_hi) {
+                             double dt, int k_lo, int k_hi, ContactList& contacts) {
   constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
   // sqrt(S_t m*) = sqrt(4 G*/E*) sqrt(S_n m*): S_t / S_n = 8 G* / 2 E* at one root (Eqs. 6, 10).
   const double shear_damping_ratio = std::sqrt(4.0 * c.shear_modulus / c.modulus);
@@ -77,22 +90,43 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   double* partner_torque = flat(nl.partner_torque);
   double* partner_rolling = nl.partner_rolling.data();
   double worst = 0.0;
-  long count = 0;
 
-#pragma omp simd reduction(max : worst) reduction(+ : count)
+  // The pairs in contact, listed without a branch per pair; a contact that just ended forgets
+  // its history and what it gave (rare, so that branch is predicted).
+  contacts.grow(k_hi - k_lo);
+  int* list = contacts.pair.data();
+  double* z_shift = contacts.z_shift.data();
+  int count = 0;
   for (int k = k_lo; k < k_hi; ++k) {
     const int i = row[k], j = partner[k];
     V3 d = load(x, i) - load(x, j);
     if constexpr (Periodic) d.z -= image[k] * length;
+    const double reach = radius[i] + radius[j];
+    const bool touch = dot(d, d) < reach * reach;
+    list[count] = k;
+    if constexpr (Periodic) z_shift[count] = image[k] * length;
+    count += touch;
+    const std::uint8_t was = touching[k];
+    if (!touch && was) {
+      for (double* a : {shear, own_force, own_torque, partner_force, partner_torque})
+        store(a, k, V3{0.0, 0.0, 0.0});
+      own_rolling[k] = partner_rolling[k] = 0.0;
+    }
+    // bit 0: in contact; bit 1: the contact began in this pass.
+    touching[k] = static_cast<std::uint8_t>(touch ? (was ? 1 : 3) : 0);
+  }
+
+#pragma omp simd reduction(max : worst)
+  for (int q = 0; q < count; ++q) {
+    const int k = list[q];
+    const int i = row[k], j = partner[k];
+    V3 d = load(x, i) - load(x, j);
+    if constexpr (Periodic) d.z -= z_shift[q];
     const double ri = radius[i], rj = radius[j];
     const double reach = ri + rj;
-    const double dist2 = dot(d, d);
-    const bool touch = dist2 < reach * reach;
-    // Pairs apart get a zero overlap, so that nothing below is a NaN that a select must hide.
-    const double dist = std::sqrt(dist2);
+    const double dist = std::sqrt(dot(d, d));
     const V3 nrm = (1.0 / dist) * d;
-    const double overlap = touch ? reach - dist : 0.0;
-    const double on = touch ? 1.0 : 0.0;  // what a pair apart keeps of the results below
+    const double overlap = reach - dist;
     const double mi = mass[i], mj = mass[j];
     const double r_red = ri * rj / reach;
     const double m_red = mi * mj / (mi + mj);
@@ -130,7 +164,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
       s.y = sliding ? back * f_t.y : s.y;
       s.z = sliding ? back * f_t.z : s.z;
       // A contact that ended forgets its history.
-      store(shear, k, on * s);
+      store(shear, k, s);
       f = f + f_t;
       const V3 lever = cross(nrm, f_t);
       t_i = (-a_i) * lever;
@@ -147,21 +181,18 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
       t_i = t_i - tau;
       t_j = t_j + tau;
     }
-    store(own_force, k, on * f);
-    store(partner_force, k, (-on) * f);
+    store(own_force, k, f);
+    store(partner_force, k, (-1.0) * f);
     if constexpr (PairTorque) {
-      store(own_torque, k, on * t_i);
-      store(partner_torque, k, on * t_j);
+      store(own_torque, k, t_i);
+      store(partner_torque, k, t_j);
     }
     if constexpr (Rolling == Roll::type_a) {
-      const double moment = on * rolling * std::abs(f_n);
+      const double moment = rolling * std::abs(f_n);
       own_rolling[k] = moment * ri;
       partner_rolling[k] = moment * rj;
     }
-    // bit 0: in contact; bit 1: the contact began in this pass.
-    touching[k] = touch ? (touching[k] ? 1 : 3) : 0;
-    worst = std::max(worst, touch ? overlap / std::min(ri, rj) : 0.0);
-    count += touch;
+    worst = std::max(worst, overlap / std::min(ri, rj));
   }
   return {worst, count};
 }
