@@ -10,3 +10,7 @@ if(SCALEUP_NATIVE)
   target_compile_options(scaleup_dem PRIVATE -march=native)
 endif()
 target_compile_options(scaleup_dem PRIVATE -fno-math-errno)
+# GCC 12 reports its own AVX-512 intrinsics (masked gathers and extracts with an undefined
+# pass-through) as "may be used uninitialized" in the loops it vectorises with -march=native;
+# the warning is about the compiler's header, not this code.
+target_compile_options(scaleup_dem PRIVATE -Wno-maybe-uninitialized)
