@@ -28,19 +28,19 @@ int main(int argc, char** argv) {
   std::mt19937 rng(3);
   std::shuffle(shuffled.begin(), shuffled.end(), rng);
   for (int threads : {1, 2}) {
-  double best[2] = {0, 0};
-  for (int round = 0; round < 3; ++round)
-    for (int k = 0; k < 2; ++k) {
-      Simulation run(s, k == 0 ? sorted : shuffled);
-      run.set_threads(threads);
-      const auto a = std::chrono::steady_clock::now();
-      run.step(steps);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-      best[k] = std::max(best[k], static_cast<double>(steps) * run.size() / wall);
-    }
-  std::printf("%zu particles, %d thread%s, best of 3: filling order %.2f M, shuffled %.2f M "
-              "particle-steps/s; ratio %.2f\n",
-              sim.size(), threads, threads > 1 ? "s" : "", best[0] / 1e6, best[1] / 1e6, best[0] / best[1]);
+    double best[2] = {0, 0};
+    for (int round = 0; round < 3; ++round)
+      for (int k = 0; k < 2; ++k) {
+        Simulation run(s, k == 0 ? sorted : shuffled);
+        run.set_threads(threads);
+        const auto a = std::chrono::steady_clock::now();
+        run.step(steps);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+        best[k] = std::max(best[k], static_cast<double>(steps) * run.size() / wall);
+      }
+    std::printf("%zu particles, %d thread%s, best of 3: filling order %.2f M, shuffled %.2f M "
+                "particle-steps/s; ratio %.2f\n",
+                sim.size(), threads, threads > 1 ? "s" : "", best[0] / 1e6, best[1] / 1e6, best[0] / best[1]);
   }
   return 0;
 }

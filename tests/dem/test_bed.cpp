@@ -147,11 +147,12 @@ TEST_CASE("the dynamic angle of repose grows with the drum speed", "[dem][bed][r
     WARN(rpm << " rpm: dynamic angle of repose " << angles.back() << " degrees");
   }
   // Faster drums lift the bed higher before it rolls back (Mellmann 2001). In this coarse slice
-  // the rise from 5 to 25 rpm (0.6-3.3 degrees in the runs seen: 46.5 -> 49.7 before the
-  // vectorised contact loop, 48.1 -> 48.8 after) is of the order of its avalanche noise, so only
-  // its sign is asserted; runs are deterministic, so this does not flicker on one build.
+  // the rise from 5 to 25 rpm (0.7-3.3 degrees in the runs seen: 46.5 -> 49.7 with the scalar
+  // contact loop, 48.1 -> 48.8 with a first vectorised one, 48.3 -> 50.1 with the present one)
+  // is of the order of its avalanche noise, so only its sign is asserted; runs are
+  // deterministic, so this does not flicker on one build.
   CHECK(angles[2] > angles[0]);
-  // Measured here: about 47, 47 and 50 degrees, above LIGGGHTS' 31-36 because the rolling
+  // Measured here: 48.3, 47.6 and 50.1 degrees, above LIGGGHTS' 31-36 because the rolling
   // models differ: EDEM type A (the paper's, ours) puts mu_r F_n R_i against each particle's own
   // spin, LIGGGHTS' cdt puts mu_r F_n R* (half of R_i for equal spheres) against the relative
   // spin. Without rolling friction this slice stands at 29 degrees. Bounds: a rolling bed.

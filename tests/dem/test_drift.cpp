@@ -53,8 +53,8 @@ TEST_CASE("drift: an elastic frictionless bed keeps its energy over 10^5 steps",
   // Velocity Verlet is symplectic: its energy error stays bounded at O(dt^2) instead of growing
   // with the steps; the bed's chaotic motion moves it about, and a Hertz contact's onset (its
   // force is not smooth at delta = 0) makes it wander. Measured over stirring seeds 11-14, for
-  // the scalar and the vectorised contact loop, the largest error per fifth was 0.53-1.19 %, in
-  // the first fifth 0.25-0.45 %. A force that is not conservative (a pair's forces not equal and
+  // the scalar and a first vectorised contact loop, the largest error per fifth was 0.53-1.19 %,
+  // in the first fifth 0.25-0.45 % (the present loop, seed 11: 1.10 % and 0.43 %). A force that is not conservative (a pair's forces not equal and
   // opposite, a wrong periodic image) or a contact the list misses adds a drift that grows with
   // the run: the bound leaves the wander room, and the second check asks that it not grow.
   CHECK(*std::max_element(fifth, fifth + 5) < 0.02);

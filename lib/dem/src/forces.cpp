@@ -60,7 +60,7 @@ template <bool Friction, Roll Rolling>
 template <bool Friction, Roll Rolling, bool Periodic, bool EndWalls>
 void force_pass(Simulation::Impl& s) {
   constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
-  constexpr std::size_t block = 256;  // rows per contact batch
+  constexpr std::size_t block = 256;  // rows per block of the pair pass
   Particles& p = s.p;
   NeighbourList& nl = s.neighbours;
   const ContactConstants pc = s.particle_contact;

@@ -163,7 +163,6 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
       s.x = sliding ? back * f_t.x : s.x;
       s.y = sliding ? back * f_t.y : s.y;
       s.z = sliding ? back * f_t.z : s.z;
-      // A contact that ended forgets its history.
       store(shear, k, s);
       f = f + f_t;
       const V3 lever = cross(nrm, f_t);
