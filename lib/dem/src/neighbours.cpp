@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace scaleup::dem {
 
@@ -196,6 +197,51 @@ void NeighbourList::rebuild(Particles& p) {
 
   x_at_build_ = p.x;
   ++rebuilds_;
+}
+
+std::vector<int> NeighbourList::cell_order(const Particles& p) {
+  bin(p);  // z outside [0, L) in a periodic slice is clamped to an end layer: order only
+  return cell_items_;
+}
+
+void NeighbourList::renumber(const std::vector<int>& order) {
+  const std::size_t n = order.size();
+  std::vector<int> new_index(n);
+  for (std::size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<int>(k);
+  // Only pairs in contact carry history: a contact that ends zeroes its spring (pair_kernel.hpp).
+  std::vector<int> start(n + 1, 0);
+  auto renamed = [&](std::size_t k) {
+    const int i = new_index[row[k]], j = new_index[partner[k]];
+    return std::pair{std::min(i, j), std::max(i, j)};
+  };
+  const std::size_t npairs = partner.size();
+  for (std::size_t k = 0; k < npairs; ++k)
+    if (touching[k]) ++start[renamed(k).first + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<int> fill(start.begin(), start.end() - 1), new_partner(start[n]);
+  std::vector<Vec3> new_shear(start[n]);
+  std::vector<std::uint8_t> new_touching(start[n]);
+  for (std::size_t k = 0; k < npairs; ++k) {
+    if (!touching[k]) continue;
+    const auto [i, j] = renamed(k);
+    const int a = fill[i]++;
+    new_partner[a] = j;
+    // The spring is the displacement of i relative to j: seen from the other side it flips.
+    new_shear[a] = i == new_index[row[k]] ? shear[k] : Vec3(-shear[k]);
+    new_touching[a] = touching[k];
+  }
+  // Rows sorted by partner, as rebuild's merge expects (a row holds a dozen pairs).
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = start[i] + 1; a < start[i + 1]; ++a)
+      for (int c = a; c > start[i] && new_partner[c - 1] > new_partner[c]; --c) {
+        std::swap(new_partner[c - 1], new_partner[c]);
+        std::swap(new_shear[c - 1], new_shear[c]);
+        std::swap(new_touching[c - 1], new_touching[c]);
+      }
+  row_start.swap(start);
+  partner.swap(new_partner);
+  shear.swap(new_shear);
+  touching.swap(new_touching);
 }
 
 int NeighbourList::first_hit_below(const Particles& p, double x, double z) const {

@@ -25,6 +25,12 @@ class NeighbourList {
   // Rebuilds the list; in a periodic slice it first wraps z into [0, L).
   void rebuild(Particles& p);
   long rebuilds() const { return rebuilds_; }
+  // The particles in cell order (z layer, then y row, then x cell): new index k for old particle
+  // order[k]. Renumbered so, particles close in space are close in memory and in one thread's run.
+  std::vector<int> cell_order(const Particles& p);
+  // Re-expresses the contact history in that numbering, so that the next rebuild carries it over;
+  // until then the list holds history only (rows of touching pairs), no pass may read it.
+  void renumber(const std::vector<int>& order);
   void set_threads(int threads) { threads_ = threads; }
   // Reads or writes every member a later step depends on (checkpoint.cpp).
   template <class IO> void state(IO& io);

@@ -69,7 +69,7 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
   setup_replay();
   if (!liquid.empty())
     for (std::size_t i = 0; i < n; ++i) absorb(i, initial[i].liquid_kg);
-  neighbours.rebuild(p);
+  rebuild_neighbours();
   p.v_end = p.v;
   compute_forces();
   // Contacts present at the start did not begin in a step (per_contact transfer ignores them).
@@ -119,7 +119,7 @@ void Simulation::Impl::step() {
   drift(dt);
   if (neighbours.needs_rebuild(p)) {
     check_guards();  // before wrapping, so that a runaway particle is named where it is
-    neighbours.rebuild(p);
+    rebuild_neighbours();
   }
   compute_forces();
   kick(0.5 * dt);
@@ -132,6 +132,39 @@ void Simulation::Impl::step() {
     spray_step();
   if (supersaturated > 0 || (!scene.skip.liquid && !liquid.empty())) transfer_step();
   if (replay && !settling) replay_after_live_step();
+}
+
+// A flowing bed mixes its numbering, and then one thread's contiguous run of rows gathers the
+// partners that the other core moves in its half of the kick and drift: 2 threads ran 1.87x
+// slower on a shuffled 8000-particle slice than on a sorted one (bench/bench_order.cpp). Renumbering
+// in cell order every few rebuilds keeps the runs apart in space; below the parallel threshold
+// it would gain nothing. A replay's recording and its playback name particles by index, so from
+// the start of the recording the numbering stays as it is. The sort depends on the state alone,
+// never on the thread count, so that runs stay bit-identical for any number of threads.
+void Simulation::Impl::rebuild_neighbours() {
+  constexpr long sort_every_rebuilds = 8;
+  const bool numbering_fixed = replay && (replay->status.phase == ReplayStatus::Phase::recording ||
+                                          replay->status.phase == ReplayStatus::Phase::replaying);
+  if (scene.sort_in_space && p.size() >= parallel_threshold && !numbering_fixed &&
+      neighbours.rebuilds() % sort_every_rebuilds == 0)
+    sort_in_space();
+  neighbours.rebuild(p);
+}
+
+void Simulation::Impl::sort_in_space() {
+  const std::vector<int> order = neighbours.cell_order(p);
+  auto permute = [&](auto& a) {
+    if (a.empty()) return;
+    std::remove_reference_t<decltype(a)> sorted(a.size());
+    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = a[order[k]];
+    a.swap(sorted);
+  };
+  permute(p.x); permute(p.v); permute(p.v_end); permute(p.w); permute(p.f); permute(p.torque);
+  permute(p.rolling); permute(p.radius); permute(p.mass); permute(p.inv_mass);
+  permute(p.inv_inertia); permute(p.id);
+  permute(wall_shear); permute(end_shear); permute(wall_touching);
+  permute(liquid); permute(dry_mass); permute(capacity); permute(liquid_delta);
+  neighbours.renumber(order);
 }
 
 void Simulation::Impl::trip(std::size_t i, const std::string& quantity, const std::string& why) const {

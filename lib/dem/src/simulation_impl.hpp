@@ -70,6 +70,8 @@ struct Simulation::Impl {
 
   Impl(const Scene& s, std::vector<ParticleState> initial);
   void compute_forces();
+  void rebuild_neighbours();  // renumbers the particles in space first, when that is due
+  void sort_in_space();
   void kick(double h);
   void drift(double h);
   void step();

@@ -148,6 +148,10 @@ struct Scene {
   // Verlet skin as a fraction of the smallest diameter; default: 12 steps of travel at sqrt(g D),
   // within 0.1-0.5 (bench/bench_skin.cpp measured the choice on two drums).
   std::optional<double> skin_fraction;
+  // Every few list rebuilds a bed of 2000 particles or more is renumbered in cell order (ids()
+  // stay; the index order of positions() and the other arrays changes). Off: for the tests that
+  // show it changes no result beyond rounding. C++ only.
+  bool sort_in_space = true;
   // Stability studies (tests, bench) step past the bound on purpose; scene files cannot.
   bool enforce_time_step_bound = true;
   SkipUnused skip;

@@ -1,0 +1,91 @@
+// Renumbering the particles in space (simulation.cpp, rebuild_neighbours): it must change the
+// order of the arrays and nothing else, the contact history included.
+#include "scenes.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <unordered_map>
+
+using namespace scaleup::dem;
+using namespace scaleup::dem::testing;
+
+namespace {
+
+// A frictional bed of 2400 spheres (above the size from which the sort runs) in a turning
+// periodic slice, settled and rolling: most particles hold contacts whose tangential springs
+// live across many rebuilds. The material is 10x softer than Table 1's so that settling takes
+// few steps; the bookkeeping under test does not depend on the stiffness.
+Scene rolling_bed(bool sort) {
+  Scene s;
+  s.drum_diameter_m = 0.1;
+  s.drum_length_m = 0.02;
+  s.axial_boundary = AxialBoundary::periodic;
+  s.speed_rad_per_s = 2.0;
+  s.particle_size.mean_m = 3e-3;
+  s.particle_count = 2400;
+  s.particle.shear_modulus_pa *= 0.1;
+  s.particle.rolling_friction = 0.05;
+  s.wall = s.particle;
+  s.rolling_model = RollingModel::cdt;
+  s.settle_max_s = 0.3;
+  s.sort_in_space = sort;
+  return s;
+}
+
+// Largest distance between the same particle (by id) in two runs.
+double largest_gap_m(const Simulation& a, const Simulation& b) {
+  std::unordered_map<int, Vec3> where;
+  for (std::size_t i = 0; i < b.size(); ++i) where[b.ids()[i]] = b.positions()[i];
+  double gap = 0.0;
+  const double length = a.scene().drum_length_m;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    Vec3 d = a.positions()[i] - where.at(a.ids()[i]);
+    d.z() -= length * std::round(d.z() / length);  // one run may have wrapped z, the other not
+    gap = std::max(gap, d.norm());
+  }
+  return gap;
+}
+
+}  // namespace
+
+TEST_CASE("renumbering in space changes the order of the particles, not their motion", "[dem][sort]") {
+  // Settled and rolling without sorting, then continued from the same checkpoint (which carries
+  // the springs) with and without: the two runs start equal to the bit, springs included.
+  Simulation bed(rolling_bed(false));
+  bed.settle();
+  bed.step(500);
+  const std::string path = "sorting_test.bin";
+  bed.save_checkpoint(path);
+  Simulation sorted = Simulation::load_checkpoint(rolling_bed(true), path);
+  Simulation unsorted = Simulation::load_checkpoint(rolling_bed(false), path);
+  std::remove(path.c_str());
+  REQUIRE(unsorted.touching_pairs() > 2 * static_cast<long>(unsorted.size()));
+  const long steps = 200;
+  sorted.step(steps);
+  unsorted.step(steps);
+
+  bool renumbered = false;
+  for (std::size_t i = 0; i < sorted.size(); ++i) renumbered = renumbered || sorted.ids()[i] != static_cast<int>(i);
+  CHECK(renumbered);
+  // The sort changes the order of each particle's force sum, so the runs part by rounding, which
+  // the rolling bed amplifies. Measured 2026-12-16: 1.0e-17 m after 200 steps. With the springs
+  // carried without their change of sign 2.4e-5 m, and with them dropped at the sort 2.5e-5 m.
+  const double gap = largest_gap_m(sorted, unsorted);
+  INFO("largest gap " << gap << " m");
+  CHECK(gap < 1e-12);
+  CHECK(sorted.neighbour_rebuilds() == unsorted.neighbour_rebuilds());
+
+  // When the next sort falls is part of the state: a resumed sorted run continues bit for bit.
+  sorted.save_checkpoint(path);
+  Simulation resumed = Simulation::load_checkpoint(rolling_bed(true), path);
+  std::remove(path.c_str());
+  sorted.step(steps);
+  resumed.step(steps);
+  bool identical = true;
+  for (std::size_t i = 0; i < sorted.size(); ++i)
+    identical = identical && sorted.ids()[i] == resumed.ids()[i] && sorted.positions()[i] == resumed.positions()[i];
+  CHECK(identical);
+}
