@@ -14,7 +14,7 @@
 namespace scaleup::dem {
 namespace {
 
-constexpr char magic[] = "scaleup-checkpoint-4";
+constexpr char magic[] = "scaleup-checkpoint-5";
 
 struct Writer {
   std::ostream& out;
@@ -74,8 +74,7 @@ void replay_fields(IO& io, R& r) {
 template <class IO>
 void NeighbourList::state(IO& io) {
   io.vector(row_start); io.vector(row); io.vector(partner); io.vector(image); io.vector(shear);
-  io.vector(touching); io.vector(own_force); io.vector(own_torque); io.vector(own_rolling);
-  io.vector(partner_force); io.vector(partner_torque); io.vector(partner_rolling);
+  io.vector(touching); io.vector(partner_force); io.vector(partner_torque); io.vector(partner_rolling);
   io.vector(in_start); io.vector(in_pair); io.value(origin_); io.value(cell_m_); io.value(cell_z_);
   io.value(nx_); io.value(ny_); io.value(nz_); io.vector(cell_start_); io.vector(cell_items_);
   io.vector(cell_of_); io.vector(x_at_build_); io.value(rebuilds_);

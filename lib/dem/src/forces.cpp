@@ -96,20 +96,16 @@ void force_pass(Simulation::Impl& s) {
     for (std::size_t blk = first_block(me); blk < my_end; ++blk) {
       const std::size_t lo = blk * block, hi = std::min(n, lo + block);
       const PairPassTotals pairs =
-          compute_pairs<Friction, Rolling, Periodic>(pc, p, nl, length, dt, nl.row_start[lo], nl.row_start[hi], contacts);
+          compute_pairs<Friction, Rolling, Periodic>(pc, p, nl, length, dt, static_cast<int>(lo), static_cast<int>(hi), contacts);
       worst = std::max(worst, pairs.worst_overlap);
       pairs_touching += pairs.touching;
 
       for (std::size_t i = lo; i < hi; ++i) {
         const Vec3 xi = p.x[i], vi = p.v[i], wi = p.w[i], vi_end = p.v_end[i];
         const double ri = p.radius[i], mi = p.mass[i];
-        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-        double rolling_i = 0.0;
-        for (int k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
-          fi += nl.own_force[k];
-          if constexpr (PairTorque) ti += nl.own_torque[k];
-          if constexpr (Rolling == Roll::type_a) rolling_i += nl.own_rolling[k];
-        }
+        const Vec3 fi = contacts.row_force[i - lo];
+        const Vec3 ti = PairTorque ? contacts.row_torque[i - lo] : Vec3::Zero();
+        const double rolling_i = Rolling == Roll::type_a ? contacts.row_rolling[i - lo] : 0.0;
         WallOut wall;
         const double r2 = xi.x() * xi.x() + xi.y() * xi.y();
         const double inner = drum_r - ri;

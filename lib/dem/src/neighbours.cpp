@@ -150,9 +150,6 @@ void NeighbourList::rebuild(Particles& p) {
   image.resize(npairs);
   shear.assign(npairs, Vec3::Zero());
   touching.assign(npairs, 0);
-  own_force.assign(npairs, Vec3::Zero());
-  own_torque.assign(npairs, Vec3::Zero());
-  own_rolling.assign(npairs, 0.0);
   partner_force.assign(npairs, Vec3::Zero());
   partner_torque.assign(npairs, Vec3::Zero());
   partner_rolling.assign(npairs, 0.0);

@@ -46,14 +46,11 @@ class NeighbourList {
   std::vector<std::int8_t> image;  // z shift of j in units of L (periodic slice), -1, 0 or 1
   std::vector<Vec3> shear;         // tangential spring displacement of the pair (Eq. 10)
   std::vector<std::uint8_t> touching;
-  // What the pair does to i (own_*) and to its partner j (partner_*), stored at the pair and summed
-  // after the pair pass (forces.cpp); pairs not in contact hold zeros. Stored at the pair, each
-  // thread writes only its own rows: stored where j gathers them, a mixed bed's pairs would
-  // interleave the threads' writes on shared cache lines (that cost a flowing 8000-particle slice
-  // its second thread's gain).
-  std::vector<Vec3> own_force;
-  std::vector<Vec3> own_torque;
-  std::vector<double> own_rolling;
+  // What the pair does to its partner j, stored at the pair and gathered after the pair pass
+  // (forces.cpp); pairs not in contact hold zeros. Stored at the pair, each thread writes only its
+  // own rows: stored where j gathers them, a mixed bed's pairs would interleave the threads'
+  // writes on shared cache lines (that cost a flowing 8000-particle slice its second thread's
+  // gain). What it does to i is summed per row within the pass (pair_kernel.hpp).
   std::vector<Vec3> partner_force;
   std::vector<Vec3> partner_torque;
   std::vector<double> partner_rolling;

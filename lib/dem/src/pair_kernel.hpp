@@ -48,25 +48,42 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
-// One thread's list of the pairs in contact in a block, kept between passes so that a pass
-// allocates nothing once it has grown; the periodic image's shift goes with it as a double
-// (GCC 12 cannot gather the int8 image through the list).
+// One thread's scratch for a block, kept between passes so that a pass allocates nothing once it
+// has grown: which listed pairs touch, the list of those that do with their periodic shift (a
+// double: GCC 12 cannot gather the int8 image through the list), what each contact does to its
+// row's particle i (by place in the list), and those contributions summed per row.
 struct ContactList {
+  std::vector<std::uint8_t> touch;
   std::vector<int> pair;
   std::vector<double> z_shift;
-  void grow(int m) {
-    if (pair.size() >= static_cast<std::size_t>(m)) return;
-    pair.resize(m);
-    z_shift.resize(m);
+  std::vector<Vec3> own_force, own_torque;
+  std::vector<double> own_rolling;
+  std::vector<Vec3> row_force, row_torque;
+  std::vector<double> row_rolling;
+  void grow(int pairs, int rows) {
+    if (touch.size() < static_cast<std::size_t>(pairs)) {
+      touch.resize(pairs);
+      pair.resize(pairs);
+      z_shift.resize(pairs);
+      own_force.resize(pairs);
+      own_torque.resize(pairs);
+      own_rolling.resize(pairs);
+    }
+    if (row_force.size() < static_cast<std::size_t>(rows)) {
+      row_force.resize(rows);
+      row_torque.resize(rows);
+      row_rolling.resize(rows);
+    }
   }
 };
 
-// Pairs k_lo .. k_hi-1: forces and torques on i into own_force/own_torque/own_rolling, on the
-// partner into partner_*, all zero for pairs not in contact (zeroed when the rebuild makes them,
-// and when a contact ends); updates shear and touching.
+// The pairs of rows lo .. hi-1: what they do to each row's particle into contacts.row_force,
+// row_torque and row_rolling (index i - lo), summed in pair order; what they do to the partner
+// into nl.partner_*, zero for pairs not in contact (zeroed when the rebuild makes them, and when
+// a contact ends). Updates shear and touching.
 template <bool Friction, Roll Rolling, bool Periodic>
 PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, NeighbourList& nl, double length,
-                             double dt, int k_lo, int k_hi, ContactList& contacts) {
+                             double dt, int lo, int hi, ContactList& contacts) {
   constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
   // sqrt(S_t m*) = sqrt(4 G*/E*) sqrt(S_n m*): S_t / S_n = 8 G* / 2 E* at one root (Eqs. 6, 10).
   const double shear_damping_ratio = std::sqrt(4.0 * c.shear_modulus / c.modulus);
@@ -83,38 +100,44 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   const std::int8_t* image = nl.image.data();
   std::uint8_t* touching = nl.touching.data();
   double* shear = flat(nl.shear);
-  double* own_force = flat(nl.own_force);
-  double* own_torque = flat(nl.own_torque);
-  double* own_rolling = nl.own_rolling.data();
   double* partner_force = flat(nl.partner_force);
   double* partner_torque = flat(nl.partner_torque);
   double* partner_rolling = nl.partner_rolling.data();
   double worst = 0.0;
 
-  // The pairs in contact, listed without a branch per pair; a contact that just ended forgets
-  // its history and what it gave (rare, so that branch is predicted).
-  contacts.grow(k_hi - k_lo);
+  // Which pairs touch, in a vector loop (gathers of both positions), then the list of those that
+  // do, without a branch per pair; a contact that just ended forgets its history and what it
+  // gave its partner (rare, so that branch is predicted). Split so, the distance test runs 8
+  // pairs an instruction where the scalar loop waited on each gather in turn.
+  const int k_lo = nl.row_start[lo], k_hi = nl.row_start[hi];
+  contacts.grow(k_hi - k_lo, hi - lo);
+  std::uint8_t* touch = contacts.touch.data() - k_lo;
   int* list = contacts.pair.data();
   double* z_shift = contacts.z_shift.data();
-  int count = 0;
+#pragma omp simd
   for (int k = k_lo; k < k_hi; ++k) {
     const int i = row[k], j = partner[k];
     V3 d = load(x, i) - load(x, j);
     if constexpr (Periodic) d.z -= image[k] * length;
     const double reach = radius[i] + radius[j];
-    const bool touch = dot(d, d) < reach * reach;
+    touch[k] = dot(d, d) < reach * reach;
+  }
+  int count = 0;
+  for (int k = k_lo; k < k_hi; ++k) {
+    const std::uint8_t now = touch[k], was = touching[k];
     list[count] = k;
     if constexpr (Periodic) z_shift[count] = image[k] * length;
-    count += touch;
-    const std::uint8_t was = touching[k];
-    if (!touch && was) {
-      for (double* a : {shear, own_force, own_torque, partner_force, partner_torque})
-        store(a, k, V3{0.0, 0.0, 0.0});
-      own_rolling[k] = partner_rolling[k] = 0.0;
+    count += now;
+    if (!now && was) {
+      for (double* a : {shear, partner_force, partner_torque}) store(a, k, V3{0.0, 0.0, 0.0});
+      partner_rolling[k] = 0.0;
     }
     // bit 0: in contact; bit 1: the contact began in this pass.
-    touching[k] = static_cast<std::uint8_t>(touch ? (was ? 1 : 3) : 0);
+    touching[k] = static_cast<std::uint8_t>(now | ((now & !was) << 1));
   }
+  double* own_force = flat(contacts.own_force);
+  double* own_torque = flat(contacts.own_torque);
+  double* own_rolling = contacts.own_rolling.data();
 
 #pragma omp simd reduction(max : worst)
   for (int q = 0; q < count; ++q) {
@@ -180,18 +203,29 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
       t_i = t_i - tau;
       t_j = t_j + tau;
     }
-    store(own_force, k, f);
+    store(own_force, q, f);
     store(partner_force, k, (-1.0) * f);
     if constexpr (PairTorque) {
-      store(own_torque, k, t_i);
+      store(own_torque, q, t_i);
       store(partner_torque, k, t_j);
     }
     if constexpr (Rolling == Roll::type_a) {
       const double moment = rolling * std::abs(f_n);
-      own_rolling[k] = moment * ri;
+      own_rolling[q] = moment * ri;
       partner_rolling[k] = moment * rj;
     }
     worst = std::max(worst, overlap / std::min(ri, rj));
+  }
+
+  // Per row, in pair order (the list's order), so that the sums are the same for any thread count.
+  std::fill_n(contacts.row_force.begin(), hi - lo, Vec3::Zero());
+  if constexpr (PairTorque) std::fill_n(contacts.row_torque.begin(), hi - lo, Vec3::Zero());
+  if constexpr (Rolling == Roll::type_a) std::fill_n(contacts.row_rolling.begin(), hi - lo, 0.0);
+  for (int q = 0; q < count; ++q) {
+    const int r = row[list[q]] - lo;
+    contacts.row_force[r] += contacts.own_force[q];
+    if constexpr (PairTorque) contacts.row_torque[r] += contacts.own_torque[q];
+    if constexpr (Rolling == Roll::type_a) contacts.row_rolling[r] += contacts.own_rolling[q];
   }
   return {worst, count};
 }
