@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <type_traits>
 
@@ -74,16 +75,18 @@ void force_pass(Simulation::Impl& s) {
   const std::size_t blocks = (n + block - 1) / block;
   double worst = 0.0;
   long pairs_touching = 0, walls_touching = 0;
+  std::atomic<std::size_t> blocks_taken{0};
 
 #pragma omp parallel num_threads(s.thread_count) if (n >= parallel_threshold) reduction(max : worst) \
     reduction(+ : pairs_touching, walls_touching)
   {
-    // Each thread takes one contiguous run of blocks, cut where the listed pairs split evenly
-    // (the bed's lower half lists more pairs than its surface). Contiguous, so that a thread
-    // gathers mostly particles that it moved itself in the kick and drift (their halves): with
-    // the blocks interleaved over the threads, the cache lines crossed between the two cores in
-    // every pass, and 2 threads ran no faster than 1. The blocks, and so the results, are the
-    // same for any thread count.
+    // Each thread works through one contiguous run of blocks, so that it gathers mostly particles
+    // that it moved itself in the kick and drift (their halves): with the blocks interleaved over
+    // the threads, the cache lines crossed between the two cores in every pass, and 2 threads ran
+    // no faster than 1. Two threads start at the two ends and meet where the work, not the count
+    // of listed pairs, splits evenly: cut at equal pair counts, one core waited 6 % of the run
+    // for the other (perf). More threads take runs cut at equal pair counts. Which thread computes
+    // a block changes no result, so runs stay the same for any thread count.
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
     const auto first_block = [&](int part) {
       const long target = static_cast<long>(nl.pairs()) * part / team;
@@ -91,9 +94,19 @@ void force_pass(Simulation::Impl& s) {
       while (b < blocks && nl.row_start[b * block] < target) ++b;
       return part == team ? blocks : b;
     };
-    const std::size_t my_end = first_block(me + 1);
+    const bool two_ended = team == 2;
+    std::size_t next = two_ended ? (me == 0 ? 0 : blocks - 1) : first_block(me);
+    const std::size_t my_end = two_ended ? blocks : first_block(me + 1);
     thread_local ContactList contacts;
-    for (std::size_t blk = first_block(me); blk < my_end; ++blk) {
+    for (;;) {
+      std::size_t blk = next;
+      if (two_ended) {
+        if (blocks_taken.fetch_add(1, std::memory_order_relaxed) >= blocks) break;
+        next = me == 0 ? next + 1 : next - 1;
+      } else {
+        if (blk >= my_end) break;
+        ++next;
+      }
       const std::size_t lo = blk * block, hi = std::min(n, lo + block);
       const PairPassTotals pairs =
           compute_pairs<Friction, Rolling, Periodic>(pc, p, nl, length, dt, static_cast<int>(lo), static_cast<int>(hi), contacts);
