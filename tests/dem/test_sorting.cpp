@@ -16,8 +16,10 @@ namespace {
 
 // A frictional bed of 2400 spheres (above the size from which the sort runs) in a turning
 // periodic slice, settled and rolling: most particles hold contacts whose tangential springs
-// live across many rebuilds. The material is 10x softer than Table 1's so that settling takes
-// few steps; the bookkeeping under test does not depend on the stiffness.
+// live across many rebuilds. Sprayed with drops large enough to oversaturate the sphere they
+// hit, so that the liquid moves between touching particles too (and the masses with it). The
+// material is 10x softer than Table 1's so that settling takes few steps; the bookkeeping under
+// test does not depend on the stiffness.
 Scene rolling_bed(bool sort) {
   Scene s;
   s.drum_diameter_m = 0.1;
@@ -31,8 +33,23 @@ Scene rolling_bed(bool sort) {
   s.wall = s.particle;
   s.rolling_model = RollingModel::cdt;
   s.settle_max_s = 0.3;
+  s.liquid = LiquidModel{};
+  SprayModel spray;
+  spray.flow_rate_m3_per_s = 2e-5;
+  spray.droplet_diameter_m = 3e-3;
+  spray.nozzles = {Nozzle{0.01, 0.0, 0.03}};
+  s.spray = spray;
   s.sort_in_space = sort;
   return s;
+}
+
+// Largest difference of the liquid held by the same particle (by id) in two runs.
+double largest_liquid_gap_kg(const Simulation& a, const Simulation& b) {
+  std::unordered_map<int, double> held;
+  for (std::size_t i = 0; i < b.size(); ++i) held[b.ids()[i]] = b.liquid_kg()[i];
+  double gap = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) gap = std::max(gap, std::abs(a.liquid_kg()[i] - held.at(a.ids()[i])));
+  return gap;
 }
 
 // Largest distance between the same particle (by id) in two runs.
@@ -77,6 +94,15 @@ TEST_CASE("renumbering in space changes the order of the particles, not their mo
   INFO("largest gap " << gap << " m");
   CHECK(gap < 1e-12);
   CHECK(sorted.neighbour_rebuilds() == unsorted.neighbour_rebuilds());
+  // The liquid follows its particle through the renumbering, and none is lost. Measured
+  // 2026-12-16: 0 kg apart (88 droplets, 60 spheres oversaturated); with the liquid left
+  // unpermuted at the sort, 6.9e-5 kg (5 droplets).
+  REQUIRE(unsorted.supersaturated() + unsorted.droplets_cast() > 0);
+  const double droplet_kg = 1000.0 * M_PI / 6.0 * std::pow(3e-3, 3);
+  const double liquid_gap = largest_liquid_gap_kg(sorted, unsorted);
+  INFO("largest liquid gap " << liquid_gap << " kg");
+  CHECK(liquid_gap < 1e-9 * droplet_kg);
+  CHECK(sorted.liquid_held_kg() == Approx(sorted.liquid_sprayed_kg()).epsilon(1e-12));
 
   // When the next sort falls is part of the state: a resumed sorted run continues bit for bit.
   sorted.save_checkpoint(path);

@@ -263,6 +263,8 @@ class Simulation {
   double revolutions() const;      // of the drum since it started turning
   std::size_t size() const;
 
+  // Per-particle arrays share one index order, which a bed of 2000 or more particles changes at
+  // some neighbour rebuilds (Scene::sort_in_space); ids() names each particle for good.
   std::span<const Vec3> positions() const;  // z may lie outside [0, L) in a periodic slice
   std::span<const Vec3> velocities() const;
   std::span<const Vec3> angular_velocities() const;
