@@ -1,5 +1,7 @@
 #include "neighbours.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -136,52 +138,69 @@ void NeighbourList::rebuild(Particles& p) {
     }
   };
 
-  row_start.assign(n + 1, 0);
-#pragma omp parallel for num_threads(threads_) if (n >= parallel_threshold) schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    int count = 0;
-    visit_row(i, [&](int, int) { ++count; });
-    row_start[i + 1] = count;
-  }
-  for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
-  const std::size_t npairs = row_start[n];
-  row.resize(npairs);
-  partner.resize(npairs);
-  image.resize(npairs);
-  shear.assign(npairs, Vec3::Zero());
-  touching.assign(npairs, 0);
-  partner_force.assign(npairs, Vec3::Zero());
-  partner_torque.assign(npairs, Vec3::Zero());
-  partner_rolling.assign(npairs, 0.0);
-
+  // One visit per row: each thread lists its contiguous share of the rows into its own buffer,
+  // and once every row's length is known copies them into the list at their offsets. Visiting
+  // every row twice instead (count, then fill) made the rebuild 23 % of a flowing slice's time.
+  row_start.resize(n + 1);
+  row_start[0] = 0;
   const bool have_old = old_start_.size() == n + 1;
-#pragma omp parallel for num_threads(threads_) if (n >= parallel_threshold) schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    int k = row_start[i];
-    visit_row(i, [&](int j, int s) {
-      row[k] = static_cast<int>(i);
-      partner[k] = j;
-      image[k] = static_cast<std::int8_t>(s);
-      ++k;
-    });
-    // Sort the row by partner so that the old history can be merged in one pass.
-    const int b = row_start[i], e = row_start[i + 1];
-    for (int a = b + 1; a < e; ++a)
-      for (int c = a; c > b && partner[c - 1] > partner[c]; --c) {
-        std::swap(partner[c - 1], partner[c]);
-        std::swap(image[c - 1], image[c]);
-      }
-    if (!have_old) continue;
-    int o = old_start_[i];
-    const int oe = old_start_[i + 1];
-    for (int a = b; a < e && o < oe; ++a) {
-      while (o < oe && old_partner_[o] < partner[a]) ++o;
-      if (o < oe && old_partner_[o] == partner[a]) {
-        shear[a] = old_shear_[o];
-        touching[a] = old_touching_[o];
+#pragma omp parallel num_threads(threads_) if (n >= parallel_threshold)
+  {
+    const int team = omp_get_num_threads(), me = omp_get_thread_num();
+    const std::size_t lo = n * me / team, hi = n * (me + 1) / team;
+    thread_local std::vector<int> found;
+    thread_local std::vector<std::int8_t> found_image;
+    found.clear();
+    found_image.clear();
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t b = found.size();
+      visit_row(i, [&](int j, int s) {
+        found.push_back(j);
+        found_image.push_back(static_cast<std::int8_t>(s));
+      });
+      // Sort the row by partner so that the old history can be merged in one pass.
+      for (std::size_t a = b + 1; a < found.size(); ++a)
+        for (std::size_t c = a; c > b && found[c - 1] > found[c]; --c) {
+          std::swap(found[c - 1], found[c]);
+          std::swap(found_image[c - 1], found_image[c]);
+        }
+      row_start[i + 1] = static_cast<int>(found.size() - b);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
+      const std::size_t npairs = row_start[n];
+      for (auto* a : {&row, &partner}) a->resize(npairs);
+      image.resize(npairs);
+      for (auto* a : {&shear, &partner_force, &partner_torque}) a->resize(npairs);
+      touching.resize(npairs);
+      partner_rolling.resize(npairs);
+    }
+    const int k0 = row_start[lo], k1 = row_start[hi];
+    std::copy(found.begin(), found.end(), partner.begin() + k0);
+    std::copy(found_image.begin(), found_image.end(), image.begin() + k0);
+    std::fill(shear.begin() + k0, shear.begin() + k1, Vec3::Zero());
+    std::fill(touching.begin() + k0, touching.begin() + k1, std::uint8_t{0});
+    std::fill(partner_force.begin() + k0, partner_force.begin() + k1, Vec3::Zero());
+    std::fill(partner_torque.begin() + k0, partner_torque.begin() + k1, Vec3::Zero());
+    std::fill(partner_rolling.begin() + k0, partner_rolling.begin() + k1, 0.0);
+    for (std::size_t i = lo; i < hi; ++i) {
+      const int b = row_start[i], e = row_start[i + 1];
+      std::fill(row.begin() + b, row.begin() + e, static_cast<int>(i));
+      if (!have_old) continue;
+      int o = old_start_[i];
+      const int oe = old_start_[i + 1];
+      for (int a = b; a < e && o < oe; ++a) {
+        while (o < oe && old_partner_[o] < partner[a]) ++o;
+        if (o < oe && old_partner_[o] == partner[a]) {
+          shear[a] = old_shear_[o];
+          touching[a] = old_touching_[o];
+        }
       }
     }
   }
+  const std::size_t npairs = row_start[n];
 
   // Transposed rows for the gather of partner contributions, in pair order (deterministic).
   in_start.assign(n + 1, 0);
