@@ -1,6 +1,7 @@
-// The particle-particle contacts of a block of rows, in two loops: a scalar one lists the pairs
-// in contact without a branch per pair, and a flat loop over that list, which the compiler
-// vectorises (8 contacts per AVX-512 instruction; 4 with AVX2), computes them. A row holds two
+// The particle-particle contacts of a block of rows, in three loops: a vector loop tests every
+// listed pair for contact, a scalar one lists the pairs in contact without a branch per pair,
+// and a flat loop over that list, which the compiler vectorises (8 contacts per AVX-512
+// instruction; 4 with AVX2), computes them. A row holds two
 // or three contacts, too few to fill a vector; a block of 256 rows holds several hundred.
 // Running every listed pair through the vector loop instead, a select keeping only the touching
 // ones, cost 25 % on Table 2's plant slice, where the Verlet skin of 0.4 d lists many pairs that
