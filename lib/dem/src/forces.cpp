@@ -1,9 +1,10 @@
 // The force pass: every listed pair and every wall contact, with the terms a scene does not use
 // compiled out (no friction -> no tangential history, mu_r = 0 -> no rolling term, periodic
 // slice -> no end walls; Scene::skip turns each back on, doing nothing, to measure it). Pairs are
-// computed by blocks of rows (pair_kernel.hpp); what a pair does to each of its two particles is
-// stored with the pair and summed afterwards, so no two threads write one particle and the sums
-// come out in the same order for any thread count (bit-identical runs).
+// computed by blocks of rows (pair_kernel.hpp); what a pair does to its row's particle is summed
+// within the block, what it does to the partner is stored with the pair and gathered afterwards,
+// so no two threads write one particle and the sums come out in the same order for any thread
+// count (bit-identical runs).
 #include "pair_kernel.hpp"
 #include "simulation_impl.hpp"
 
