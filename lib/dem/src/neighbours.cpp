@@ -8,6 +8,20 @@
 #include <utility>
 
 namespace scaleup::dem {
+namespace {
+
+// Sorts partner[b, e) ascending by insertion (a row holds a dozen pairs, mostly in order already);
+// swap_rest(c) swaps entries c - 1 and c of the arrays that go with the partners.
+template <class SwapRest>
+void sort_row(int* partner, std::size_t b, std::size_t e, SwapRest&& swap_rest) {
+  for (std::size_t a = b + 1; a < e; ++a)
+    for (std::size_t c = a; c > b && partner[c - 1] > partner[c]; --c) {
+      std::swap(partner[c - 1], partner[c]);
+      swap_rest(c);
+    }
+}
+
+}  // namespace
 
 NeighbourList::NeighbourList(const Domain& domain, double max_diameter_m, double skin_m)
     : domain_(domain), skin_m_(skin_m), cutoff_m_(max_diameter_m + skin_m) {
@@ -159,11 +173,7 @@ void NeighbourList::rebuild(Particles& p) {
         found_image.push_back(static_cast<std::int8_t>(s));
       });
       // Sort the row by partner so that the old history can be merged in one pass.
-      for (std::size_t a = b + 1; a < found.size(); ++a)
-        for (std::size_t c = a; c > b && found[c - 1] > found[c]; --c) {
-          std::swap(found[c - 1], found[c]);
-          std::swap(found_image[c - 1], found_image[c]);
-        }
+      sort_row(found.data(), b, found.size(), [&](std::size_t c) { std::swap(found_image[c - 1], found_image[c]); });
       row_start[i + 1] = static_cast<int>(found.size() - b);
     }
 #pragma omp barrier
@@ -246,14 +256,12 @@ void NeighbourList::renumber(const std::vector<int>& order) {
     new_shear[a] = i == new_index[row[k]] ? shear[k] : Vec3(-shear[k]);
     new_touching[a] = touching[k];
   }
-  // Rows sorted by partner, as rebuild's merge expects (a row holds a dozen pairs).
+  // Rows sorted by partner, as rebuild's merge expects.
   for (std::size_t i = 0; i < n; ++i)
-    for (int a = start[i] + 1; a < start[i + 1]; ++a)
-      for (int c = a; c > start[i] && new_partner[c - 1] > new_partner[c]; --c) {
-        std::swap(new_partner[c - 1], new_partner[c]);
-        std::swap(new_shear[c - 1], new_shear[c]);
-        std::swap(new_touching[c - 1], new_touching[c]);
-      }
+    sort_row(new_partner.data(), start[i], start[i + 1], [&](std::size_t c) {
+      std::swap(new_shear[c - 1], new_shear[c]);
+      std::swap(new_touching[c - 1], new_touching[c]);
+    });
   row_start.swap(start);
   partner.swap(new_partner);
   shear.swap(new_shear);

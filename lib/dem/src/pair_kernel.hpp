@@ -112,7 +112,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   // pairs an instruction where the scalar loop waited on each gather in turn.
   const int k_lo = nl.row_start[lo], k_hi = nl.row_start[hi];
   contacts.grow(k_hi - k_lo, hi - lo);
-  std::uint8_t* touch = contacts.touch.data() - k_lo;
+  std::uint8_t* touch = contacts.touch.data();  // by k - k_lo
   int* list = contacts.pair.data();
   double* z_shift = contacts.z_shift.data();
 #pragma omp simd
@@ -121,11 +121,11 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     V3 d = load(x, i) - load(x, j);
     if constexpr (Periodic) d.z -= image[k] * length;
     const double reach = radius[i] + radius[j];
-    touch[k] = dot(d, d) < reach * reach;
+    touch[k - k_lo] = dot(d, d) < reach * reach;
   }
   int count = 0;
   for (int k = k_lo; k < k_hi; ++k) {
-    const std::uint8_t now = touch[k], was = touching[k];
+    const std::uint8_t now = touch[k - k_lo], was = touching[k];
     list[count] = k;
     if constexpr (Periodic) z_shift[count] = image[k] * length;
     count += now;

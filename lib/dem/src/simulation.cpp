@@ -143,8 +143,8 @@ void Simulation::Impl::step() {
 // never on the thread count, so that runs stay bit-identical for any number of threads.
 void Simulation::Impl::rebuild_neighbours() {
   constexpr long sort_every_rebuilds = 8;
-  const bool numbering_fixed = replay && (replay->status.phase == ReplayStatus::Phase::recording ||
-                                          replay->status.phase == ReplayStatus::Phase::replaying);
+  const bool numbering_fixed =
+      replaying() || (replay && replay->status.phase == ReplayStatus::Phase::recording);
   if (scene.sort_in_space && p.size() >= parallel_threshold && !numbering_fixed &&
       neighbours.rebuilds() % sort_every_rebuilds == 0)
     sort_in_space();
