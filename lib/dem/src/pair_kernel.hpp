@@ -1,18 +1,19 @@
 // The particle-particle contacts of a block of rows, in three loops: a vector loop tests every
-// listed pair for contact, a scalar one lists the pairs in contact without a branch per pair,
-// and a flat loop over that list, which the compiler vectorises (8 contacts per AVX-512
-// instruction; 4 with AVX2), computes them. A row holds two
-// or three contacts, too few to fill a vector; a block of 256 rows holds several hundred.
-// Running every listed pair through the vector loop instead, a select keeping only the touching
-// ones, cost 25 % on Table 2's plant slice, where the Verlet skin of 0.4 d lists many pairs that
-// do not touch (bench_skin). The law is hertz_mindlin's (contact_law.hpp), each `if` there a
-// select here.
+// listed pair for contact; a second lists the pairs in contact (16 flags compressed at a time
+// where the CPU has AVX-512, else one pair at a time without a branch per pair); a flat loop over
+// that list, which the compiler vectorises (8 contacts per AVX-512 instruction; 4 with AVX2),
+// computes them. A row holds two or three contacts, too few to fill a vector; a block of 256 rows
+// holds several hundred. Running every listed pair through the vector loop instead, a select
+// keeping only the touching ones, cost 25 % on Table 2's plant slice, where the Verlet skin of
+// 0.4 d lists many pairs that do not touch (bench_skin). The law is hertz_mindlin's
+// (contact_law.hpp), each `if` there a select here.
 #pragma once
 
 #include "contact_law.hpp"
 #include "neighbours.hpp"
 
 #include <algorithm>
+#include <immintrin.h>
 #include <cmath>
 #include <vector>
 
@@ -114,6 +115,11 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   contacts.grow(k_hi - k_lo, hi - lo);
   std::uint8_t* touch = contacts.touch.data();  // by k - k_lo
   int* list = contacts.pair.data();
+  // A contact that ended forgets its history and what it gave its partner.
+  const auto forget = [&](int k) {
+    for (double* a : {shear, partner_force, partner_torque}) store(a, k, V3{0.0, 0.0, 0.0});
+    partner_rolling[k] = 0.0;
+  };
   double* z_shift = contacts.z_shift.data();
 #pragma omp simd
   for (int k = k_lo; k < k_hi; ++k) {
@@ -124,15 +130,38 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     touch[k - k_lo] = dot(d, d) < reach * reach;
   }
   int count = 0;
-  for (int k = k_lo; k < k_hi; ++k) {
+  int k = k_lo;
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+  // 16 pairs an iteration: the touching ones' indices and shifts are compressed out of a vector
+  // into the list, where the scalar loop below spent 10 % of a slice's run on one pair at a time.
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (; k + 16 <= k_hi; k += 16) {
+    const __m128i now = _mm_loadu_si128(reinterpret_cast<const __m128i*>(touch + (k - k_lo)));
+    const __m128i was = _mm_loadu_si128(reinterpret_cast<const __m128i*>(touching + k));
+    const __mmask16 in = _mm_test_epi8_mask(now, now), had = _mm_test_epi8_mask(was, was);
+    const __mmask16 began = in & ~had;
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(touching + k),
+                     _mm_mask_blend_epi8(began, now, _mm_set1_epi8(3)));
+    _mm512_mask_compressstoreu_epi32(list + count, in, _mm512_add_epi32(_mm512_set1_epi32(k), lane));
+    if constexpr (Periodic) {
+      const __m512i img = _mm512_cvtepi8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(image + k)));
+      const __m512d len = _mm512_set1_pd(length);
+      const __mmask8 in_lo = static_cast<__mmask8>(in), in_hi = static_cast<__mmask8>(in >> 8);
+      _mm512_mask_compressstoreu_pd(z_shift + count, in_lo,
+                                    _mm512_mul_pd(_mm512_cvtepi32_pd(_mm512_castsi512_si256(img)), len));
+      _mm512_mask_compressstoreu_pd(z_shift + count + __builtin_popcount(in_lo), in_hi,
+                                    _mm512_mul_pd(_mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(img, 1)), len));
+    }
+    count += __builtin_popcount(in);
+    for (unsigned ended = had & ~in; ended; ended &= ended - 1) forget(k + __builtin_ctz(ended));
+  }
+#endif
+  for (; k < k_hi; ++k) {
     const std::uint8_t now = touch[k - k_lo], was = touching[k];
     list[count] = k;
     if constexpr (Periodic) z_shift[count] = image[k] * length;
     count += now;
-    if (!now && was) {
-      for (double* a : {shear, partner_force, partner_torque}) store(a, k, V3{0.0, 0.0, 0.0});
-      partner_rolling[k] = 0.0;
-    }
+    if (!now && was) forget(k);
     // bit 0: in contact; bit 1: the contact began in this pass.
     touching[k] = static_cast<std::uint8_t>(now | ((now & !was) << 1));
   }
