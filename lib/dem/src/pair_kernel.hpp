@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <immintrin.h>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace scaleup::dem {
@@ -51,13 +52,15 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
 }
 
 // One thread's scratch for a block, kept between passes so that a pass allocates nothing once it
-// has grown: which listed pairs touch, the list of those that do with their periodic shift (a
-// double: GCC 12 cannot gather the int8 image through the list), what each contact does to its
-// row's particle i (by place in the list), and those contributions summed per row.
+// has grown: which listed pairs touch and their separations x_i - x_j (by listed pair), the list
+// of those that touch with their separations (by place in the list: the force loop reads them
+// whole vectors at a time rather than gathering both positions again), what each contact does to
+// its row's particle i (by place in the list), and those contributions summed per row.
 struct ContactList {
   std::vector<std::uint8_t> touch;
+  std::vector<double> dx, dy, dz;
   std::vector<int> pair;
-  std::vector<double> z_shift;
+  std::vector<double> sep_x, sep_y, sep_z;
   std::vector<Vec3> own_force, own_torque;
   std::vector<double> own_rolling;
   std::vector<Vec3> row_force, row_torque;
@@ -66,7 +69,7 @@ struct ContactList {
     if (touch.size() < static_cast<std::size_t>(pairs)) {
       touch.resize(pairs);
       pair.resize(pairs);
-      z_shift.resize(pairs);
+      for (auto* a : {&dx, &dy, &dz, &sep_x, &sep_y, &sep_z}) a->resize(pairs);
       own_force.resize(pairs);
       own_torque.resize(pairs);
       own_rolling.resize(pairs);
@@ -120,7 +123,8 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     for (double* a : {shear, partner_force, partner_torque}) store(a, k, V3{0.0, 0.0, 0.0});
     partner_rolling[k] = 0.0;
   };
-  double* z_shift = contacts.z_shift.data();
+  double *dx = contacts.dx.data(), *dy = contacts.dy.data(), *dz = contacts.dz.data();
+  double *sep_x = contacts.sep_x.data(), *sep_y = contacts.sep_y.data(), *sep_z = contacts.sep_z.data();
 #pragma omp simd
   for (int k = k_lo; k < k_hi; ++k) {
     const int i = row[k], j = partner[k];
@@ -128,6 +132,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     if constexpr (Periodic) d.z -= image[k] * length;
     const double reach = radius[i] + radius[j];
     touch[k - k_lo] = dot(d, d) < reach * reach;
+    dx[k - k_lo] = d.x, dy[k - k_lo] = d.y, dz[k - k_lo] = d.z;
   }
   int count = 0;
   int k = k_lo;
@@ -143,14 +148,11 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     _mm_storeu_si128(reinterpret_cast<__m128i*>(touching + k),
                      _mm_mask_blend_epi8(began, now, _mm_set1_epi8(3)));
     _mm512_mask_compressstoreu_epi32(list + count, in, _mm512_add_epi32(_mm512_set1_epi32(k), lane));
-    if constexpr (Periodic) {
-      const __m512i img = _mm512_cvtepi8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(image + k)));
-      const __m512d len = _mm512_set1_pd(length);
-      const __mmask8 in_lo = static_cast<__mmask8>(in), in_hi = static_cast<__mmask8>(in >> 8);
-      _mm512_mask_compressstoreu_pd(z_shift + count, in_lo,
-                                    _mm512_mul_pd(_mm512_cvtepi32_pd(_mm512_castsi512_si256(img)), len));
-      _mm512_mask_compressstoreu_pd(z_shift + count + __builtin_popcount(in_lo), in_hi,
-                                    _mm512_mul_pd(_mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(img, 1)), len));
+    const __mmask8 in_lo = static_cast<__mmask8>(in), in_hi = static_cast<__mmask8>(in >> 8);
+    const int mid = count + __builtin_popcount(in_lo);
+    for (auto [from, to] : {std::pair{dx, sep_x}, std::pair{dy, sep_y}, std::pair{dz, sep_z}}) {
+      _mm512_mask_compressstoreu_pd(to + count, in_lo, _mm512_loadu_pd(from + (k - k_lo)));
+      _mm512_mask_compressstoreu_pd(to + mid, in_hi, _mm512_loadu_pd(from + (k - k_lo) + 8));
     }
     count += __builtin_popcount(in);
     for (unsigned ended = had & ~in; ended; ended &= ended - 1) forget(k + __builtin_ctz(ended));
@@ -159,7 +161,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   for (; k < k_hi; ++k) {
     const std::uint8_t now = touch[k - k_lo], was = touching[k];
     list[count] = k;
-    if constexpr (Periodic) z_shift[count] = image[k] * length;
+    sep_x[count] = dx[k - k_lo], sep_y[count] = dy[k - k_lo], sep_z[count] = dz[k - k_lo];
     count += now;
     if (!now && was) forget(k);
     // bit 0: in contact; bit 1: the contact began in this pass.
@@ -173,8 +175,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   for (int q = 0; q < count; ++q) {
     const int k = list[q];
     const int i = row[k], j = partner[k];
-    V3 d = load(x, i) - load(x, j);
-    if constexpr (Periodic) d.z -= z_shift[q];
+    const V3 d{sep_x[q], sep_y[q], sep_z[q]};
     const double ri = radius[i], rj = radius[j];
     const double reach = ri + rj;
     const double dist = std::sqrt(dot(d, d));
