@@ -88,7 +88,11 @@ void NeighbourList::bin(const Particles& p) {
     cell_of_[i] = (cz * ny_ + cy) * nx_ + cx;
     ++cell_start_[cell_of_[i] + 1];
   }
-  for (int k = 0; k < ncells; ++k) cell_start_[k + 1] += cell_start_[k];
+  most_in_cell_ = 0;
+  for (int k = 0; k < ncells; ++k) {
+    most_in_cell_ = std::max(most_in_cell_, cell_start_[k + 1]);
+    cell_start_[k + 1] += cell_start_[k];
+  }
   cell_items_.resize(n);
   cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) cell_items_[cell_fill_[cell_of_[i]]++] = static_cast<int>(i);
@@ -110,17 +114,26 @@ void NeighbourList::rebuild(Particles& p) {
   const double L = domain_.length_m;
   const bool periodic = domain_.periodic;
   const int nx = nx_, ny = ny_, nz = nz_;
-  // Each row is found twice (count, then fill) so that the rows can be written in parallel into
-  // one contiguous array without per-thread buffers; a rebuild happens every tens of steps.
   // A periodic slice shorter than three cells is binned as one z layer, and every pair then
   // tries the three images of j; L >= 2 cutoffs makes at most one of them close enough.
   const bool all_images = periodic && nz == 1;
-  auto visit_row = [&](std::size_t i, auto&& emit) {
-    const int c = cell_of_[i];
+  // Plain pointers held by value: through the vectors and references of a capture the compiler
+  // reloaded them after every pair written (the writes might alias them).
+  const int* cell_start = cell_start_.data();
+  const int* items = cell_items_.data();
+  const int* cell_of = cell_of_.data();
+  const Vec3* x = p.x.data();
+  const double* radius = p.radius.data();
+  // Row i's partners j > i and their images into out (room for most_in_row), sorted by j so that
+  // the old history can be merged in one pass; returns how many.
+  const int most_in_row = 27 * most_in_cell_ * (all_images ? 3 : 1);
+  auto visit_row = [=](int i, int* out, std::int8_t* out_image) {
+    const int c = cell_of[i];
     const int cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
-    const Vec3 xi = p.x[i];
-    const double ri = p.radius[i];
+    const Vec3 xi = x[i];
+    const double ri = radius[i];
     const int dz_lo = nz == 1 ? 0 : -1, dz_hi = nz == 1 ? 0 : 1;
+    int count = 0;
     for (int dz = dz_lo; dz <= dz_hi; ++dz) {
       int zc = cz + dz;
       int shift = 0;
@@ -137,19 +150,25 @@ void NeighbourList::rebuild(Particles& p) {
           const int xc = cx + dx;
           if (xc < 0 || xc >= nx) continue;
           const int cell = (zc * ny + yc) * nx + xc;
-          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-            const int j = cell_items_[k];
-            if (j <= static_cast<int>(i)) continue;
-            const double reach = ri + p.radius[j] + skin;
+          const int k_end = cell_start[cell + 1];
+          for (int k = cell_start[cell]; k < k_end; ++k) {
+            const int j = items[k];
+            if (j <= i) continue;
+            const double reach = ri + radius[j] + skin;
             for (int s = s_lo; s <= s_hi; ++s) {
-              Vec3 d = xi - p.x[j];
+              Vec3 d = xi - x[j];
               d.z() -= s * L;  // image of j shifted by s L: x_j + s L
-              if (d.squaredNorm() < reach * reach) emit(j, s);
+              if (d.squaredNorm() < reach * reach) {
+                out[count] = j;
+                out_image[count++] = static_cast<std::int8_t>(s);
+              }
             }
           }
         }
       }
     }
+    sort_row(out, 0, count, [&](std::size_t c) { std::swap(out_image[c - 1], out_image[c]); });
+    return count;
   };
 
   // One visit per row: each thread lists its contiguous share of the rows into its own buffer,
@@ -164,17 +183,15 @@ void NeighbourList::rebuild(Particles& p) {
     const std::size_t lo = n * me / team, hi = n * (me + 1) / team;
     thread_local std::vector<int> found;
     thread_local std::vector<std::int8_t> found_image;
-    found.clear();
-    found_image.clear();
+    std::size_t used = 0;
     for (std::size_t i = lo; i < hi; ++i) {
-      const std::size_t b = found.size();
-      visit_row(i, [&](int j, int s) {
-        found.push_back(j);
-        found_image.push_back(static_cast<std::int8_t>(s));
-      });
-      // Sort the row by partner so that the old history can be merged in one pass.
-      sort_row(found.data(), b, found.size(), [&](std::size_t c) { std::swap(found_image[c - 1], found_image[c]); });
-      row_start[i + 1] = static_cast<int>(found.size() - b);
+      if (found.size() < used + most_in_row) {
+        found.resize(2 * (used + most_in_row));
+        found_image.resize(found.size());
+      }
+      const int count = visit_row(static_cast<int>(i), found.data() + used, found_image.data() + used);
+      used += count;
+      row_start[i + 1] = count;
     }
 #pragma omp barrier
 #pragma omp single
@@ -188,8 +205,8 @@ void NeighbourList::rebuild(Particles& p) {
       partner_rolling.resize(npairs);
     }
     const int k0 = row_start[lo], k1 = row_start[hi];
-    std::copy(found.begin(), found.end(), partner.begin() + k0);
-    std::copy(found_image.begin(), found_image.end(), image.begin() + k0);
+    std::copy_n(found.begin(), used, partner.begin() + k0);
+    std::copy_n(found_image.begin(), used, image.begin() + k0);
     std::fill(shear.begin() + k0, shear.begin() + k1, Vec3::Zero());
     std::fill(touching.begin() + k0, touching.begin() + k1, std::uint8_t{0});
     std::fill(partner_force.begin() + k0, partner_force.begin() + k1, Vec3::Zero());

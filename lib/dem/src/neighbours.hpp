@@ -69,6 +69,7 @@ class NeighbourList {
   Vec3 origin_ = Vec3::Zero();
   double cell_m_ = 0.0, cell_z_ = 0.0;
   int nx_ = 1, ny_ = 1, nz_ = 1;
+  int most_in_cell_ = 0;  // particles in the fullest cell (bounds a row's length)
   std::vector<int> cell_start_, cell_items_, cell_of_, cell_fill_;
   std::vector<Vec3> x_at_build_;
   long rebuilds_ = 0;
