@@ -7,6 +7,7 @@
 // count (bit-identical runs).
 #include "pair_kernel.hpp"
 #include "simulation_impl.hpp"
+#include "team_split.hpp"
 
 #include <omp.h>
 
@@ -76,7 +77,7 @@ void force_pass(Simulation::Impl& s) {
   const std::size_t blocks = (n + block - 1) / block;
   double worst = 0.0;
   long pairs_touching = 0, walls_touching = 0;
-  std::atomic<std::size_t> blocks_taken{0};
+  std::atomic<std::size_t> blocks_taken{0}, partners_taken{0};
 
 #pragma omp parallel num_threads(s.thread_count) if (n >= parallel_threshold) reduction(max : worst) \
     reduction(+ : pairs_touching, walls_touching)
@@ -154,20 +155,21 @@ void force_pass(Simulation::Impl& s) {
 
 #pragma omp barrier
     // Gather what each particle received as a partner, in pair order.
-#pragma omp for schedule(static)
-    for (std::size_t j = 0; j < n; ++j) {
-      Vec3 fj = Vec3::Zero(), tj = Vec3::Zero();
-      double rolling_j = 0.0;
-      for (int q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) {
-        const int k = nl.in_pair[q];
-        fj += nl.partner_force[k];
-        if constexpr (PairTorque) tj += nl.partner_torque[k];
-        if constexpr (Rolling == Roll::type_a) rolling_j += nl.partner_rolling[k];
+    split_from_both_ends(partners_taken, n, particle_chunk, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t j = lo; j < hi; ++j) {
+        Vec3 fj = Vec3::Zero(), tj = Vec3::Zero();
+        double rolling_j = 0.0;
+        for (int q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) {
+          const int k = nl.in_pair[q];
+          fj += nl.partner_force[k];
+          if constexpr (PairTorque) tj += nl.partner_torque[k];
+          if constexpr (Rolling == Roll::type_a) rolling_j += nl.partner_rolling[k];
+        }
+        p.f[j] += fj;
+        if constexpr (PairTorque) p.torque[j] += tj;
+        if constexpr (Rolling == Roll::type_a) p.rolling[j] += rolling_j;
       }
-      p.f[j] += fj;
-      if constexpr (PairTorque) p.torque[j] += tj;
-      if constexpr (Rolling == Roll::type_a) p.rolling[j] += rolling_j;
-    }
+    });
   }
   s.max_overlap_last = worst;
   s.max_overlap_seen = std::max(s.max_overlap_seen, worst);

@@ -1,8 +1,10 @@
 #include "neighbours.hpp"
+#include "team_split.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -35,13 +37,15 @@ bool NeighbourList::needs_rebuild(const Particles& p) const {
   const std::size_t n = p.size();
   double worst = 0.0;
   bool broken = false;  // a NaN would slip through max(): flag it so the guards see it
-#pragma omp parallel for num_threads(threads_) if (n >= parallel_threshold) reduction(max : worst) \
-    reduction(|| : broken) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double moved = (p.x[i] - x_at_build_[i]).squaredNorm();
-    worst = std::max(worst, moved);
-    broken = broken || !(moved < 1e300);
-  }
+  std::atomic<std::size_t> taken{0};
+#pragma omp parallel num_threads(threads_) if (n >= parallel_threshold) reduction(max : worst) reduction(|| : broken)
+  split_from_both_ends(taken, n, particle_chunk, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      const double moved = (p.x[i] - x_at_build_[i]).squaredNorm();
+      worst = std::max(worst, moved);
+      broken = broken || !(moved < 1e300);
+    }
+  });
   return broken || worst > limit;
 }
 

@@ -5,10 +5,12 @@
 // needs one force pass per step. The damping and the tangential spring see the half-step
 // velocity, as in LIGGGHTS, which keeps the scheme explicit.
 #include "simulation_impl.hpp"
+#include "team_split.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -82,32 +84,52 @@ void Simulation::Impl::kick(double h) {
   // Only type A leaves its moment to the kick; cdt is a torque already in p.torque.
   const bool rolling = scene.rolling_model == RollingModel::epsd_type_a &&
                        (particle_contact.rolling > 0.0 || wall_contact.rolling > 0.0 || !scene.skip.rolling);
-#pragma omp parallel for num_threads(thread_count) if (n >= parallel_threshold) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    p.v[i] += h * p.inv_mass[i] * p.f[i];
-    p.v[i].y() -= h * g;
-    Vec3 w = p.w[i] + (h * p.inv_inertia[i]) * p.torque[i];
-    if (rolling && p.rolling[i] > 0.0) {
-      // Type A rolling resistance opposes the spin; it may stop it within a step, not reverse it.
-      const double spin = w.norm();
-      const double loss = h * p.inv_inertia[i] * p.rolling[i];
-      w *= spin > loss ? (spin - loss) / spin : 0.0;
+  // Plain pointers, held by value: through `p` the compiler must reload each array's address
+  // after every store, and the loop would not vectorise.
+  Vec3* v = p.v.data();
+  Vec3* w = p.w.data();
+  const Vec3* f = p.f.data();
+  const Vec3* torque = p.torque.data();
+  const double* inv_mass = p.inv_mass.data();
+  const double* inv_inertia = p.inv_inertia.data();
+  const double* moment = p.rolling.data();
+  std::atomic<std::size_t> taken{0};
+#pragma omp parallel num_threads(thread_count) if (n >= parallel_threshold)
+  split_from_both_ends(taken, n, particle_chunk, [=, &taken](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      v[i] += h * inv_mass[i] * f[i];
+      v[i].y() -= h * g;
+      Vec3 spin_now = w[i] + (h * inv_inertia[i]) * torque[i];
+      if (rolling && moment[i] > 0.0) {
+        // Type A rolling resistance opposes the spin; it may stop it within a step, not reverse it.
+        const double spin = spin_now.norm();
+        const double loss = h * inv_inertia[i] * moment[i];
+        spin_now *= spin > loss ? (spin - loss) / spin : 0.0;
+      }
+      w[i] = spin_now;
     }
-    p.w[i] = w;
-  }
+  });
 }
 
 void Simulation::Impl::drift(double h) {
   const std::size_t n = p.size();
   const double half = 0.5 * h, g = scene.gravity_m_per_s2;
-#pragma omp parallel for num_threads(thread_count) if (n >= parallel_threshold) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    p.x[i] += h * p.v[i];
-    // The normal damping is evaluated at the end-of-step velocity predicted from the last force;
-    // at the half-step velocity it would lag by dt/2 and lose 1.3 % of e = 0.1 at T_R/50.
-    p.v_end[i] = p.v[i] + half * p.inv_mass[i] * p.f[i];
-    p.v_end[i].y() -= half * g;
-  }
+  Vec3* x = p.x.data();
+  Vec3* v_end = p.v_end.data();
+  const Vec3* v = p.v.data();
+  const Vec3* f = p.f.data();
+  const double* inv_mass = p.inv_mass.data();
+  std::atomic<std::size_t> taken{0};
+#pragma omp parallel num_threads(thread_count) if (n >= parallel_threshold)
+  split_from_both_ends(taken, n, particle_chunk, [=, &taken](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      x[i] += h * v[i];
+      // The normal damping is evaluated at the end-of-step velocity predicted from the last force;
+      // at the half-step velocity it would lag by dt/2 and lose 1.3 % of e = 0.1 at T_R/50.
+      v_end[i] = v[i] + half * inv_mass[i] * f[i];
+      v_end[i].y() -= half * g;
+    }
+  });
 }
 
 void Simulation::Impl::step() {
