@@ -18,21 +18,24 @@ struct Collision {
   double energy_ratio;       // kinetic energy after / before
 };
 
-// Two equal spheres approaching head-on at relative speed v0 along x.
-Collision head_on(Scene scene, double v0, double dt) {
+// Two spheres approaching head-on at relative speed v0 along x, the second `size_ratio` times
+// the first's radius (equal by default), with the same momentum each.
+Collision head_on(Scene scene, double v0, double dt, double size_ratio = 1.0) {
   scene.time_step_s = dt;
-  const double r = 0.5 * scene.particle_size.mean_m;
+  const double r = 0.5 * scene.particle_size.mean_m, r1 = size_ratio * r;
+  const double m1_over_m0 = size_ratio * size_ratio * size_ratio;
   const double gap = 0.2 * r;
   std::vector<ParticleState> two(2);
   two[0].position = Vec3(-r - gap, 0.0, 0.5);
-  two[1].position = Vec3(r + gap, 0.0, 0.5);
-  two[0].velocity = Vec3(0.5 * v0, 0.0, 0.0);
-  two[1].velocity = Vec3(-0.5 * v0, 0.0, 0.0);
-  for (auto& q : two) q.radius_m = r;
+  two[1].position = Vec3(r1 + gap, 0.0, 0.5);
+  two[0].velocity = Vec3(v0 * m1_over_m0 / (1.0 + m1_over_m0), 0.0, 0.0);
+  two[1].velocity = Vec3(-v0 / (1.0 + m1_over_m0), 0.0, 0.0);
+  two[0].radius_m = r;
+  two[1].radius_m = r1;
   Simulation sim(scene, two);
   const double e0 = sim.kinetic_energy_j();
   auto overlap = [&] {
-    return 2.0 * r - (sim.positions()[1] - sim.positions()[0]).norm();
+    return r + r1 - (sim.positions()[1] - sim.positions()[0]).norm();
   };
   double previous = overlap(), t_in = -1.0, t_out = -1.0;
   for (long k = 0; k < 200000 && t_out < 0.0; ++k) {
@@ -48,10 +51,13 @@ Collision head_on(Scene scene, double v0, double dt) {
   return {t_out - t_in, std::abs(v_after) / v0, sim.kinetic_energy_j() / e0};
 }
 
-double hertz_time(const Scene& s, double v0) {
+double hertz_time(const Scene& s, double v0, double size_ratio = 1.0) {
   const double r = 0.5 * s.particle_size.mean_m;
+  const double r1 = size_ratio * r;
   const double m = s.particle.density_kg_per_m3 * 4.0 / 3.0 * M_PI * r * r * r;
-  return hertz_contact_time_s(0.5 * m, 0.5 * r, effective_modulus_pa(s.particle, s.particle), v0);
+  const double m1 = m * size_ratio * size_ratio * size_ratio;
+  return hertz_contact_time_s(m * m1 / (m + m1), r * r1 / (r + r1), effective_modulus_pa(s.particle, s.particle),
+                              v0);
 }
 
 }  // namespace
@@ -107,6 +113,21 @@ TEST_CASE("elastic head-on collision lasts Hertz's contact time and returns its 
   CHECK(e25 / e50 < 7.0);
   CHECK(e50 / e100 > 3.5);
   CHECK(e50 / e100 < 7.0);
+}
+
+// Unequal spheres take the reduced mass and radius of the pair: the pair pass gathers both per
+// particle unless every particle is alike (forces.cpp, all_alike), and this bed is not.
+TEST_CASE("a collision of unequal spheres follows Hertz and the input restitution", "[dem][contact]") {
+  const double size_ratio = 1.6;
+  for (double e : {0.3, 1.0}) {
+    const Scene scene = open_space(e);
+    const Collision c = head_on(scene, 0.5, rayleigh(scene) / 50.0, size_ratio);
+    INFO("e = " << e << ": contact " << c.contact_time_s << " s, speed ratio " << c.speed_ratio);
+    // Hertz's t_c with m* and R* of the pair, 1 % as for equal spheres; it is the elastic contact's
+    // time (damping lengthens it), so the damped collision is checked for its restitution only.
+    if (e == 1.0) CHECK(c.contact_time_s == Approx(hertz_time(scene, 0.5, size_ratio)).epsilon(0.01));
+    CHECK(c.speed_ratio == Approx(e).epsilon(0.01));
+  }
 }
 
 TEST_CASE("restitution between particles equals the input", "[dem][contact]") {

@@ -85,8 +85,9 @@ struct ContactList {
 // The pairs of rows lo .. hi-1: what they do to each row's particle into contacts.row_force,
 // row_torque and row_rolling (index i - lo), summed in pair order; what they do to the partner
 // into nl.partner_*, zero for pairs not in contact (zeroed when the rebuild makes them, and when
-// a contact ends). Updates shear and touching.
-template <bool Friction, Roll Rolling, bool Periodic>
+// a contact ends). Updates shear and touching. Alike: every particle has particle 0's radius
+// and mass (a dry bed of one size), so the loops take them from registers, not by gathers.
+template <bool Friction, Roll Rolling, bool Periodic, bool Alike>
 PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, NeighbourList& nl, double length,
                              double dt, int lo, int hi, ContactList& contacts) {
   constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
@@ -100,6 +101,10 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   const double* w = flat(p.w);
   const double* radius = p.radius.data();
   const double* mass = p.mass.data();
+  const double radius_0 = radius[0], mass_0 = mass[0];
+  // Equal values give the general path's results bit for bit.
+  const auto radius_of = [=](int i) { return Alike ? radius_0 : radius[i]; };
+  const auto mass_of = [=](int i) { return Alike ? mass_0 : mass[i]; };
   const int* row = nl.row.data();
   const int* partner = nl.partner.data();
   const std::int8_t* image = nl.image.data();
@@ -130,7 +135,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     const int i = row[k], j = partner[k];
     V3 d = load(x, i) - load(x, j);
     if constexpr (Periodic) d.z -= image[k] * length;
-    const double reach = radius[i] + radius[j];
+    const double reach = radius_of(i) + radius_of(j);
     touch[k - k_lo] = dot(d, d) < reach * reach;
     dx[k - k_lo] = d.x, dy[k - k_lo] = d.y, dz[k - k_lo] = d.z;
   }
@@ -176,12 +181,12 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     const int k = list[q];
     const int i = row[k], j = partner[k];
     const V3 d{sep_x[q], sep_y[q], sep_z[q]};
-    const double ri = radius[i], rj = radius[j];
+    const double ri = radius_of(i), rj = radius_of(j);
     const double reach = ri + rj;
     const double dist = std::sqrt(dot(d, d));
     const V3 nrm = (1.0 / dist) * d;
     const double overlap = reach - dist;
-    const double mi = mass[i], mj = mass[j];
+    const double mi = mass_of(i), mj = mass_of(j);
     const double r_red = ri * rj / reach;
     const double m_red = mi * mj / (mi + mj);
     const double a_i = ri - 0.5 * overlap, a_j = rj - 0.5 * overlap;
