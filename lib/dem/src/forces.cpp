@@ -181,11 +181,13 @@ void force_pass(Simulation::Impl& s) {
 // gather either (2-5 % faster on the Table 3 slice). Checked in every pass (one vectorised sweep
 // of two arrays) so that no change of mass (liquid) or loaded state can leave a stale answer.
 bool all_alike(const Particles& p) {
-  if (p.size() == 0) return true;
-  const double r0 = p.radius[0], m0 = p.mass[0];
-  bool differ = false;
-  for (std::size_t i = 0; i < p.size(); ++i) differ |= (p.radius[i] != r0) | (p.mass[i] != m0);
-  return !differ;
+  const std::size_t n = p.size();
+  if (n == 0) return true;
+  const double* radius = p.radius.data();
+  const double* mass = p.mass.data();
+  long differ = 0;  // a count, not a bool with an early exit: that loop would not vectorise
+  for (std::size_t i = 0; i < n; ++i) differ += (radius[i] != radius[0]) + (mass[i] != mass[0]);
+  return differ == 0;
 }
 
 // Turns run-time choices into template arguments, one at a time.
