@@ -13,8 +13,8 @@
 #include "neighbours.hpp"
 
 #include <algorithm>
-#include <immintrin.h>
 #include <cmath>
+#include <immintrin.h>
 #include <utility>
 #include <vector>
 
@@ -142,8 +142,9 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   int count = 0;
   int k = k_lo;
 #if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
-  // 16 pairs an iteration: the touching ones' indices and shifts are compressed out of a vector
-  // into the list, where the scalar loop below spent 10 % of a slice's run on one pair at a time.
+  // 16 pairs an iteration: the touching ones' indices and separations are compressed out of
+  // vectors into the list, where the scalar loop below spent 10 % of a slice's run on one pair at
+  // a time. Its result is the scalar loop's, bit for bit.
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   for (; k + 16 <= k_hi; k += 16) {
     const __m128i now = _mm_loadu_si128(reinterpret_cast<const __m128i*>(touch + (k - k_lo)));
