@@ -61,7 +61,7 @@ template <bool Friction, Roll Rolling>
 }
 
 template <bool Friction, Roll Rolling, bool Periodic, bool EndWalls, bool Alike>
-void force_pass(Simulation::Impl& s) {
+void force_pass(Simulation::Impl& s, AfterForces after) {
   constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
   constexpr std::size_t block = 256;  // rows per block of the pair pass
   Particles& p = s.p;
@@ -75,11 +75,12 @@ void force_pass(Simulation::Impl& s) {
   const double end_lo = s.end_wall_lo, end_hi = s.end_wall_hi;
   const std::size_t n = p.size();
   const std::size_t blocks = (n + block - 1) / block;
-  double worst = 0.0;
+  double worst = 0.0, moved = 0.0;
   long pairs_touching = 0, walls_touching = 0;
   std::atomic<std::size_t> blocks_taken{0}, partners_taken{0};
+  std::atomic<double> team_worst{0.0};
 
-#pragma omp parallel num_threads(s.thread_count) if (n >= parallel_threshold) reduction(max : worst) \
+#pragma omp parallel num_threads(s.thread_count) if (n >= parallel_threshold) reduction(max : worst, moved) \
     reduction(+ : pairs_touching, walls_touching)
   {
     // Each thread works through one contiguous run of blocks, so that it gathers mostly particles
@@ -153,8 +154,14 @@ void force_pass(Simulation::Impl& s) {
       }
     }
 
+    // The team's largest overlap, known to every thread after the barrier: above the guard's
+    // limit, the step must stop after its second kick for check_guards() to name the culprit.
+    for (double seen = team_worst.load(); worst > seen && !team_worst.compare_exchange_weak(seen, worst);) {
+    }
 #pragma omp barrier
-    // Gather what each particle received as a partner, in pair order.
+    const bool ahead = after == AfterForces::kick_and_drift && !(team_worst.load() > max_overlap_fraction);
+    // Gather what each particle received as a partner, in pair order; then the kicks (and drift)
+    // of the chunk, whose forces are now complete.
     split_from_both_ends(partners_taken, n, particle_chunk, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t j = lo; j < hi; ++j) {
         Vec3 fj = Vec3::Zero(), tj = Vec3::Zero();
@@ -169,8 +176,16 @@ void force_pass(Simulation::Impl& s) {
         if constexpr (PairTorque) p.torque[j] += tj;
         if constexpr (Rolling == Roll::type_a) p.rolling[j] += rolling_j;
       }
+      if (after == AfterForces::nothing) return;
+      s.kick_range(0.5 * dt, lo, hi);
+      if (!ahead) return;
+      s.kick_range(0.5 * dt, lo, hi);  // the next step's first: the two in one sweep ran 9 % slower
+      s.drift_range(dt, lo, hi);
+      moved = std::max(moved, nl.largest_move2(p, lo, hi));
     });
   }
+  s.drifted_ahead = after == AfterForces::kick_and_drift && !(worst > max_overlap_fraction);
+  s.rebuild_due = s.drifted_ahead && nl.moved_past_half_skin(p, moved);
   s.max_overlap_last = worst;
   s.max_overlap_seen = std::max(s.max_overlap_seen, worst);
   s.touching_pairs = pairs_touching;
@@ -206,7 +221,7 @@ void with_roll(Roll r, F&& f) {
 
 }  // namespace
 
-void Simulation::Impl::compute_forces() {
+void Simulation::Impl::compute_forces(AfterForces after) {
   // Friction (and with it the tangential history and the torques) is needed when either pair
   // type has mu_s > 0; rolling friction when either has mu_r > 0.
   const SkipUnused& skip = scene.skip;
@@ -222,7 +237,7 @@ void Simulation::Impl::compute_forces() {
       with_bool(periodic, [&](auto per) {
         with_bool(end_walls, [&](auto ends) {
           with_bool(alike, [&](auto same) {
-            if constexpr (per || ends) force_pass<f(), r(), per(), ends(), same()>(*this);
+            if constexpr (per || ends) force_pass<f(), r(), per(), ends(), same()>(*this, after);
           });
         });
       });

@@ -33,20 +33,26 @@ NeighbourList::NeighbourList(const Domain& domain, double max_diameter_m, double
 
 bool NeighbourList::needs_rebuild(const Particles& p) const {
   if (x_at_build_.size() != p.size()) return true;
-  const double limit = 0.25 * skin_m_ * skin_m_;
   const std::size_t n = p.size();
   double worst = 0.0;
-  bool broken = false;  // a NaN would slip through max(): flag it so the guards see it
   std::atomic<std::size_t> taken{0};
-#pragma omp parallel num_threads(threads_) if (n >= parallel_threshold) reduction(max : worst) reduction(|| : broken)
-  split_from_both_ends(taken, n, particle_chunk, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      const double moved = (p.x[i] - x_at_build_[i]).squaredNorm();
-      worst = std::max(worst, moved);
-      broken = broken || !(moved < 1e300);
-    }
-  });
-  return broken || worst > limit;
+#pragma omp parallel num_threads(threads_) if (n >= parallel_threshold) reduction(max : worst)
+  split_from_both_ends(taken, n, particle_chunk,
+                       [&](std::size_t lo, std::size_t hi) { worst = std::max(worst, largest_move2(p, lo, hi)); });
+  return moved_past_half_skin(p, worst);
+}
+
+double NeighbourList::largest_move2(const Particles& p, std::size_t lo, std::size_t hi) const {
+  if (x_at_build_.size() != p.size()) return HUGE_VAL;
+  const Vec3* x = p.x.data();
+  const Vec3* x0 = x_at_build_.data();
+  double worst = 0.0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const double moved = (x[i] - x0[i]).squaredNorm();
+    // A NaN would slip through max(): made infinite, it triggers the rebuild, whose guards name it.
+    worst = std::max(worst, moved < 1e300 ? moved : HUGE_VAL);
+  }
+  return worst;
 }
 
 void NeighbourList::bin(const Particles& p) {

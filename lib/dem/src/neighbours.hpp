@@ -22,6 +22,13 @@ class NeighbourList {
 
   // True when a particle moved more than skin/2 since the last build (cheap: one pass).
   bool needs_rebuild(const Particles& p) const;
+  // The same test in two halves, for a pass that moves the particles chunk by chunk: the largest
+  // squared move of particles lo .. hi-1 (a NaN counts as infinitely far), then the verdict on
+  // the largest over all chunks.
+  double largest_move2(const Particles& p, std::size_t lo, std::size_t hi) const;
+  bool moved_past_half_skin(const Particles& p, double largest_move2) const {
+    return x_at_build_.size() != p.size() || largest_move2 > 0.25 * skin_m_ * skin_m_;
+  }
   // Rebuilds the list; in a periodic slice it first wraps z into [0, L).
   void rebuild(Particles& p);
   long rebuilds() const { return rebuilds_; }

@@ -80,6 +80,19 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
 
 void Simulation::Impl::kick(double h) {
   const std::size_t n = p.size();
+  std::atomic<std::size_t> taken{0};
+#pragma omp parallel num_threads(thread_count) if (n >= parallel_threshold)
+  split_from_both_ends(taken, n, particle_chunk, [&](std::size_t lo, std::size_t hi) { kick_range(h, lo, hi); });
+}
+
+void Simulation::Impl::drift(double h) {
+  const std::size_t n = p.size();
+  std::atomic<std::size_t> taken{0};
+#pragma omp parallel num_threads(thread_count) if (n >= parallel_threshold)
+  split_from_both_ends(taken, n, particle_chunk, [&](std::size_t lo, std::size_t hi) { drift_range(h, lo, hi); });
+}
+
+void Simulation::Impl::kick_range(double h, std::size_t lo, std::size_t hi) {
   const double g = scene.gravity_m_per_s2;
   // Only type A leaves its moment to the kick; cdt is a torque already in p.torque.
   const bool rolling = scene.rolling_model == RollingModel::epsd_type_a &&
@@ -93,58 +106,73 @@ void Simulation::Impl::kick(double h) {
   const double* inv_mass = p.inv_mass.data();
   const double* inv_inertia = p.inv_inertia.data();
   const double* moment = p.rolling.data();
-  std::atomic<std::size_t> taken{0};
-#pragma omp parallel num_threads(thread_count) if (n >= parallel_threshold)
-  split_from_both_ends(taken, n, particle_chunk, [=, &taken](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      v[i] += h * inv_mass[i] * f[i];
-      v[i].y() -= h * g;
-      Vec3 spin_now = w[i] + (h * inv_inertia[i]) * torque[i];
-      if (rolling && moment[i] > 0.0) {
-        // Type A rolling resistance opposes the spin; it may stop it within a step, not reverse it.
-        const double spin = spin_now.norm();
-        const double loss = h * inv_inertia[i] * moment[i];
-        spin_now *= spin > loss ? (spin - loss) / spin : 0.0;
-      }
-      w[i] = spin_now;
+  for (std::size_t i = lo; i < hi; ++i) {
+    v[i] += h * inv_mass[i] * f[i];
+    v[i].y() -= h * g;
+    Vec3 spin_now = w[i] + (h * inv_inertia[i]) * torque[i];
+    if (rolling && moment[i] > 0.0) {
+      // Type A rolling resistance opposes the spin; it may stop it within a step, not reverse it.
+      const double spin = spin_now.norm();
+      const double loss = h * inv_inertia[i] * moment[i];
+      spin_now *= spin > loss ? (spin - loss) / spin : 0.0;
     }
-  });
+    w[i] = spin_now;
+  }
 }
 
-void Simulation::Impl::drift(double h) {
-  const std::size_t n = p.size();
+void Simulation::Impl::drift_range(double h, std::size_t lo, std::size_t hi) {
   const double half = 0.5 * h, g = scene.gravity_m_per_s2;
   Vec3* x = p.x.data();
   Vec3* v_end = p.v_end.data();
   const Vec3* v = p.v.data();
   const Vec3* f = p.f.data();
   const double* inv_mass = p.inv_mass.data();
-  std::atomic<std::size_t> taken{0};
-#pragma omp parallel num_threads(thread_count) if (n >= parallel_threshold)
-  split_from_both_ends(taken, n, particle_chunk, [=, &taken](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      x[i] += h * v[i];
-      // The normal damping is evaluated at the end-of-step velocity predicted from the last force;
-      // at the half-step velocity it would lag by dt/2 and lose 1.3 % of e = 0.1 at T_R/50.
-      v_end[i] = v[i] + half * inv_mass[i] * f[i];
-      v_end[i].y() -= half * g;
-    }
-  });
+  for (std::size_t i = lo; i < hi; ++i) {
+    x[i] += h * v[i];
+    // The normal damping is evaluated at the end-of-step velocity predicted from the last force;
+    // at the half-step velocity it would lag by dt/2 and lose 1.3 % of e = 0.1 at T_R/50.
+    v_end[i] = v[i] + half * inv_mass[i] * f[i];
+    v_end[i].y() -= half * g;
+  }
 }
 
-void Simulation::Impl::step() {
+// A run of steps. Between two steps of a run nothing reads the state, so when the step leaves
+// nothing to do after its second kick (no spray, no transfer, no replay), the force pass runs
+// the next step's first kick and drift on each chunk right after its second kick: one pass over
+// the particles instead of four, each in cache (README, Speed). The arithmetic is the same, in the
+// same order, so the run is bit-identical to single steps.
+void Simulation::Impl::run(long steps) {
+  for (long k = 0; k < steps; ++k) step(k + 1 < steps);
+}
+
+// True when step() will have nothing to do after this step's second kick: the three tests at its
+// end, made with the time the step will end at.
+bool Simulation::Impl::nothing_after_step() const {
+  const bool spray_due = scene.spray && !spray_end && !settling &&
+                         (time + dt) - rotation_start >= scene.spray->start_delay_s;
+  const bool transfer_due = supersaturated > 0 || (!scene.skip.liquid && !liquid.empty());
+  return !spray_due && !transfer_due && !(replay && !settling);
+}
+
+void Simulation::Impl::step(bool run_ahead) {
   if (replaying()) {
     replay_step();
     return;
   }
-  kick(0.5 * dt);
-  drift(dt);
-  if (neighbours.needs_rebuild(p)) {
+  bool rebuild;
+  if (drifted_ahead) {
+    rebuild = rebuild_due;
+    drifted_ahead = false;
+  } else {
+    kick(0.5 * dt);
+    drift(dt);
+    rebuild = neighbours.needs_rebuild(p);
+  }
+  if (rebuild) {
     check_guards();  // before wrapping, so that a runaway particle is named where it is
     rebuild_neighbours();
   }
-  compute_forces();
-  kick(0.5 * dt);
+  compute_forces(run_ahead && nothing_after_step() ? AfterForces::kick_and_drift : AfterForces::kick);
   ++step_count;
   time += dt;
   if (max_overlap_last > max_overlap_fraction) check_guards();
@@ -247,7 +275,7 @@ Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 void Simulation::step(long count) {
-  for (long k = 0; k < count; ++k) impl_->step();
+  impl_->run(count);
 }
 
 bool Simulation::settle() {
@@ -262,9 +290,14 @@ bool Simulation::settle() {
   bool settled = false;
   // At least 0.05 s, so that a lattice released at rest is not mistaken for a settled bed.
   const long min_steps = static_cast<long>(0.05 / s.dt);
-  for (long k = 1; k <= max_steps; ++k) {
-    s.step();
-    if (k >= min_steps && k % check_every == 0 && kinetic_energy_j() < threshold) {
+  // Runs of steps up to each check, so that the steps between checks run ahead (run()).
+  for (long k = 1; k <= max_steps;) {
+    const long first_check = std::max(k, min_steps);
+    const long check = (first_check + check_every - 1) / check_every * check_every;
+    const long last = std::min(check, max_steps);
+    s.run(last - k + 1);
+    k = last + 1;
+    if (last == check && kinetic_energy_j() < threshold) {
       settled = true;
       break;
     }

@@ -14,6 +14,11 @@
 
 namespace scaleup::dem {
 
+// What the force pass does to each chunk of particles once their forces are complete, while the
+// chunk is still in the core's cache: nothing more, the step's second kick, or that kick and the
+// next step's first kick and drift (a run of steps with nothing to do between them).
+enum class AfterForces { nothing, kick, kick_and_drift };
+
 struct Simulation::Impl {
   Scene scene;
   TimeStepPlan plan;
@@ -68,13 +73,22 @@ struct Simulation::Impl {
   long touching_pairs = 0;
   long wall_contacts = 0;
 
+  // Set by a force pass that ran the next step's first kick and drift: the next step starts
+  // from its rebuild test, whose verdict the pass left in rebuild_due.
+  bool drifted_ahead = false;
+  bool rebuild_due = false;
+
   Impl(const Scene& s, std::vector<ParticleState> initial);
-  void compute_forces();
+  void compute_forces(AfterForces after = AfterForces::nothing);
   void rebuild_neighbours();  // renumbers the particles in space first, when that is due
   void sort_in_space();
   void kick(double h);
   void drift(double h);
-  void step();
+  void kick_range(double h, std::size_t lo, std::size_t hi);
+  void drift_range(double h, std::size_t lo, std::size_t hi);
+  void run(long steps);
+  void step(bool run_ahead = false);
+  bool nothing_after_step() const;
   void check_guards();
   void setup_liquid();
   void spray_step();
