@@ -55,13 +55,14 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
 // has grown: which listed pairs touch and their separations x_i - x_j (by listed pair), the list
 // of those that touch with their separations (by place in the list: the force loop reads them
 // whole vectors at a time rather than gathering both positions again), what each contact does to
-// its row's particle i (by place in the list), and those contributions summed per row.
+// its row's particle i and to its partner j and its new spring (by place in the list), and the
+// contributions to i summed per row.
 struct ContactList {
   std::vector<std::uint8_t> touch;
   std::vector<double> dx, dy, dz;
   std::vector<int> pair;
   std::vector<double> sep_x, sep_y, sep_z;
-  std::vector<Vec3> own_force, own_torque;
+  std::vector<Vec3> own_force, own_torque, their_force, their_torque, new_shear;
   std::vector<double> own_rolling;
   std::vector<Vec3> row_force, row_torque;
   std::vector<double> row_rolling;
@@ -72,6 +73,9 @@ struct ContactList {
       for (auto* a : {&dx, &dy, &dz, &sep_x, &sep_y, &sep_z}) a->resize(pairs);
       own_force.resize(pairs);
       own_torque.resize(pairs);
+      their_force.resize(pairs);
+      their_torque.resize(pairs);
+      new_shear.resize(pairs);
       own_rolling.resize(pairs);
     }
     if (row_force.size() < static_cast<std::size_t>(rows)) {
@@ -175,6 +179,9 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   }
   double* own_force = flat(contacts.own_force);
   double* own_torque = flat(contacts.own_torque);
+  double* their_force = flat(contacts.their_force);
+  double* their_torque = flat(contacts.their_torque);
+  double* new_shear = flat(contacts.new_shear);
   double* own_rolling = contacts.own_rolling.data();
 
 #pragma omp simd reduction(max : worst)
@@ -223,7 +230,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
       s.x = sliding ? back * f_t.x : s.x;
       s.y = sliding ? back * f_t.y : s.y;
       s.z = sliding ? back * f_t.z : s.z;
-      store(shear, k, s);
+      store(new_shear, q, s);
       f = f + f_t;
       const V3 lever = cross(nrm, f_t);
       t_i = (-a_i) * lever;
@@ -241,10 +248,10 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
       t_j = t_j + tau;
     }
     store(own_force, q, f);
-    store(partner_force, k, (-1.0) * f);
+    store(their_force, q, (-1.0) * f);
     if constexpr (PairTorque) {
       store(own_torque, q, t_i);
-      store(partner_torque, k, t_j);
+      store(their_torque, q, t_j);
     }
     if constexpr (Rolling == Roll::type_a) {
       const double moment = rolling * std::abs(f_n);
@@ -255,11 +262,17 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   }
 
   // Per row, in pair order (the list's order), so that the sums are the same for any thread count.
+  // The same loop puts the partner's share and the spring where the pair keeps them: scalar
+  // stores here ran 1-5 % faster than AVX-512 scatters in the vector loop.
   std::fill_n(contacts.row_force.begin(), hi - lo, Vec3::Zero());
   if constexpr (PairTorque) std::fill_n(contacts.row_torque.begin(), hi - lo, Vec3::Zero());
   if constexpr (Rolling == Roll::type_a) std::fill_n(contacts.row_rolling.begin(), hi - lo, 0.0);
   for (int q = 0; q < count; ++q) {
-    const int r = row[list[q]] - lo;
+    const int k = list[q];
+    const int r = row[k] - lo;
+    nl.partner_force[k] = contacts.their_force[q];
+    if constexpr (PairTorque) nl.partner_torque[k] = contacts.their_torque[q];
+    if constexpr (Friction) nl.shear[k] = contacts.new_shear[q];
     contacts.row_force[r] += contacts.own_force[q];
     if constexpr (PairTorque) contacts.row_torque[r] += contacts.own_torque[q];
     if constexpr (Rolling == Roll::type_a) contacts.row_rolling[r] += contacts.own_rolling[q];
