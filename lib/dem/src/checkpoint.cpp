@@ -14,7 +14,7 @@
 namespace scaleup::dem {
 namespace {
 
-constexpr char magic[] = "scaleup-checkpoint-5";
+constexpr char magic[] = "scaleup-checkpoint-6";
 
 struct Writer {
   std::ostream& out;
@@ -47,7 +47,7 @@ void fields(IO& io, P& p, N& nl, S& s) {
   io.vector(p.torque); io.vector(p.rolling); io.vector(p.radius); io.vector(p.mass);
   io.vector(p.inv_mass); io.vector(p.inv_inertia); io.vector(p.id);
   nl.state(io);
-  io.vector(s.wall_shear); io.vector(s.end_shear); io.vector(s.wall_touching);
+  io.vector(s.wall_shear); io.vector(s.end_shear);
   io.value(s.drum_speed); io.value(s.step_count); io.value(s.time); io.value(s.rotation_start);
   io.vector(s.liquid); io.vector(s.dry_mass); io.vector(s.capacity); io.vector(s.pair_flow);
   io.value(s.sprayed); io.value(s.spray_target); io.value(s.droplet_mass); io.value(s.droplets_due);

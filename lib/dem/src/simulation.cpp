@@ -212,7 +212,7 @@ void Simulation::Impl::sort_in_space() {
   permute(p.x); permute(p.v); permute(p.v_end); permute(p.w); permute(p.f); permute(p.torque);
   permute(p.rolling); permute(p.radius); permute(p.mass); permute(p.inv_mass);
   permute(p.inv_inertia); permute(p.id);
-  permute(wall_shear); permute(end_shear); permute(wall_touching);
+  permute(wall_shear); permute(end_shear);
   permute(liquid); permute(dry_mass); permute(capacity); permute(liquid_delta);
   neighbours.renumber(order);
 }

@@ -38,7 +38,6 @@ struct Simulation::Impl {
   // Wall contact history, one spring per particle and wall (a particle touches at most one end).
   std::vector<Vec3> wall_shear;
   std::vector<Vec3> end_shear;
-  std::vector<std::uint8_t> wall_touching;  // bit 0: cylinder, bit 1: an end wall
 
   // Liquid (liquid.cpp, spray.cpp); all empty without a liquid model.
   std::vector<double> liquid;        // kg held by each particle
