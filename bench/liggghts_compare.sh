@@ -7,9 +7,10 @@
 # rolling model (rolling_model cdt) for the timings and the cdt angle, and its default EDEM type A
 # for a second angle.
 #
-#   bench/liggghts_compare.sh [--steps N] [--revolutions R] [--no-angles] [--build DIR] [--work DIR]
+#   bench/liggghts_compare.sh [--steps N] [--rounds K] [--revolutions R] [--no-angles] [--build DIR] [--work DIR]
 #
 # --steps N        steps timed after settling and 0.3 s of rotation (default 4000, as bench_slice)
+# --rounds K       throughput rounds, each LIGGGHTS on 1 core, on 2 ranks, then scaleup (default 1)
 # --revolutions R  of the angle runs (default 2, as the paper); the angle is averaged over the
 #                  last revolution, or over the second half of the run when R <= 1
 # --no-angles      throughput only; the angle runs take most of the time
@@ -17,13 +18,16 @@
 # --build DIR   scaleup's CMake build directory (default: build; configured Release if missing)
 # --work DIR    where the runs go (default: DIR/liggghts_compare, emptied first)
 #
-# Timings on a shared machine are noisy: each is the best of two or three (two timed runs in one
-# LIGGGHTS process, three alternating rounds in bench_slice), and the load average is printed
-# beside them.
+# Timings on a shared machine are noisy: each is the best of two or three per round (two timed
+# runs in one LIGGGHTS process, three alternating rounds in bench_slice), the best over the
+# rounds is compared (other tenants' load comes and goes within minutes here, and each code gets
+# its quiet moments only by being run in turn with the other), and the load average is printed
+# beside each.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 steps=4000
+rounds=1
 revolutions=2
 angles=1
 throughput=1
@@ -32,12 +36,13 @@ work=
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps=$2; shift 2 ;;
+    --rounds) rounds=$2; shift 2 ;;
     --revolutions) revolutions=$2; shift 2 ;;
     --no-angles) angles=0; shift ;;
     --no-throughput) throughput=0; shift ;;
     --build) build=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
-    *) echo "usage: $0 [--steps N] [--revolutions R] [--no-angles] [--no-throughput] [--build DIR] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--steps N] [--rounds K] [--revolutions R] [--no-angles] [--no-throughput] [--build DIR] [--work DIR]" >&2; exit 2 ;;
   esac
 done
 scene=data/experiments/scenes/table3_small_slice.json
@@ -85,28 +90,34 @@ span=$(awk -v r="$revolutions" 'BEGIN { print (r <= 1 ? r / 2 : 1) }')
 liggghts_rate() {
   grep '^Loop time of' "$1" | tail -2 | awk '{ r = $9 * $12 / $4; if (r > best) best = r } END { printf "%.4g", best }'
 }
+best() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.4g", (a > b ? a : b) }'; }
 
 lg1=0 lg2=0 su1=0 su2=0
 if [ "$throughput" = 1 ]; then
-# ---- throughput: LIGGGHTS at 1 core and 2 ranks (processors 1 1 *: slabs along z) ----
 "$scaleup" export liggghts "$work/slice_cdt.json" --out "$work/bench" --settle "0.5 s" --bench-steps "$steps"
-(cd "$work/bench" && "$liggghts" -in in.drum -log log.np1 > screen.np1)
-lg1=$(liggghts_rate "$work/bench/log.np1")
-echo "LIGGGHTS 1 core: $lg1 particle-steps/s (load $(load))"
-(cd "$work/bench" && mpirun --allow-run-as-root -np 2 "$liggghts" -in in.drum -log log.np2 > screen.np2)
-grep -q '1 by 1 by 2 MPI processor grid' "$work/bench/screen.np2" || { echo "LIGGGHTS did not cut along z" >&2; exit 1; }
-lg2=$(liggghts_rate "$work/bench/log.np2")
-echo "LIGGGHTS 2 ranks: $lg2 particle-steps/s (load $(load))"
-
-# ---- throughput: scaleup's bench_slice (same scene in code, cdt; prints 1 and 2 threads) ----
-"$bench_slice" "$steps" 8000 cdt | tee "$work/bench_slice.1.txt"
-echo "(load $(load))"
 scaleup_rate() {  # best over the bench_slice runs of "[round K,] threads T: X M particle-steps/s"
   cat "$work"/bench_slice.*.txt | awk -v t="$1" '{
       for (i = 1; i + 2 <= NF; ++i)
         if ($i == "threads" && $(i + 1) == t":" && $(i + 3) == "M") { r = $(i + 2) * 1e6; if (r > best) best = r }
     } END { printf "%.4g", best }'
 }
+for round in $(seq "$rounds"); do
+  echo "--- throughput round $round of $rounds ---"
+  # LIGGGHTS at 1 core and 2 ranks (processors 1 1 *: slabs along z)
+  (cd "$work/bench" && "$liggghts" -in in.drum -log log.np1 > screen.np1)
+  r=$(liggghts_rate "$work/bench/log.np1")
+  lg1=$(best "$lg1" "$r")
+  echo "LIGGGHTS 1 core: $r particle-steps/s (load $(load))"
+  (cd "$work/bench" && mpirun --allow-run-as-root -np 2 "$liggghts" -in in.drum -log log.np2 > screen.np2)
+  grep -q '1 by 1 by 2 MPI processor grid' "$work/bench/screen.np2" || { echo "LIGGGHTS did not cut along z" >&2; exit 1; }
+  r=$(liggghts_rate "$work/bench/log.np2")
+  lg2=$(best "$lg2" "$r")
+  echo "LIGGGHTS 2 ranks: $r particle-steps/s (load $(load))"
+  # scaleup's bench_slice (same scene in code, cdt; prints 1 and 2 threads)
+  # (settled once, in round 1; every timed run starts from that bed, as LIGGGHTS' first does)
+  "$bench_slice" "$steps" 8000 cdt "$work/slice_start.ckpt" | tee "$work/bench_slice.$round.txt"
+  echo "(load $(load))"
+done
 su1=$(scaleup_rate 1)
 su2=$(scaleup_rate 2)
 fi
@@ -146,7 +157,8 @@ mps() { awk -v r="$1" 'BEGIN { printf "%6.2f M", r / 1e6 }'; }
 cat <<EOF
 
 === Table 3 small slice: 8000 x 2.5 mm, D 10 cm, W 4 cm periodic, 12.7 rpm, Table 1 material ===
-particle-steps/s, $steps steps after settling and 0.3 s of rotation, best of 2 (LIGGGHTS) or 3 (scaleup), both cdt:
+particle-steps/s, $steps steps after settling and 0.3 s of rotation, both cdt, best of $rounds round(s)
+(each round: best of 2 timed runs of LIGGGHTS, of 3 of scaleup):
                       1 core       2 cores
   LIGGGHTS 3.8       $(mps "$lg1")     $(mps "$lg2")   (2 MPI ranks, domain cut along z)
   scaleup            $(mps "$su1")     $(mps "$su2")   (bench_slice, OpenMP threads)
