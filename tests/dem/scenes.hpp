@@ -88,4 +88,33 @@ inline double mechanical_energy(const Simulation& sim) {
   return e;
 }
 
+// A frictional bed of 2400 spheres (above the size from which the sort runs) in a turning
+// periodic slice, settled and rolling: most particles hold contacts whose tangential springs
+// live across many rebuilds. Sprayed with drops large enough to oversaturate the sphere they
+// hit, so that the liquid moves between touching particles too (and the masses with it). The
+// material is 10x softer than Table 1's so that settling takes few steps; the bookkeeping under
+// test does not depend on the stiffness.
+inline Scene sprayed_rolling_bed(bool sort = true) {
+  Scene s;
+  s.drum_diameter_m = 0.1;
+  s.drum_length_m = 0.02;
+  s.axial_boundary = AxialBoundary::periodic;
+  s.speed_rad_per_s = 2.0;
+  s.particle_size.mean_m = 3e-3;
+  s.particle_count = 2400;
+  s.particle.shear_modulus_pa *= 0.1;
+  s.particle.rolling_friction = 0.05;
+  s.wall = s.particle;
+  s.rolling_model = RollingModel::cdt;
+  s.settle_max_s = 0.3;
+  s.liquid = LiquidModel{};
+  SprayModel spray;
+  spray.flow_rate_m3_per_s = 2e-5;
+  spray.droplet_diameter_m = 3e-3;
+  spray.nozzles = {Nozzle{0.01, 0.0, 0.03}};
+  s.spray = spray;
+  s.sort_in_space = sort;
+  return s;
+}
+
 }  // namespace scaleup::dem::testing

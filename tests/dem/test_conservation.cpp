@@ -122,22 +122,10 @@ TEST_CASE("a run resumed from a checkpoint continues bit for bit", "[dem][checkp
 TEST_CASE("a run of steps in one call is bit-identical to the same steps one at a time",
           "[dem][threads]") {
   // Within one call the force pass runs each next step's first kick and drift (Impl::run); it
-  // must stop doing so for a step with liquid work after it (the spray here starts mid-run).
-  Scene s;
-  s.drum_diameter_m = 0.1;
-  s.drum_length_m = 0.03;
-  s.axial_boundary = AxialBoundary::periodic;
-  s.speed_rad_per_s = 3.0;
-  s.particle_size.mean_m = 3e-3;
-  s.particle_count = 2500;  // above the parallel threshold (particles.hpp)
-  s.settle_max_s = 0.1;
-  s.rolling_model = RollingModel::cdt;
-  s.liquid = LiquidModel{};
-  SprayModel spray;
-  spray.flow_rate_m3_per_s = 2e-6;
-  spray.start_delay_s = 0.01;
-  spray.nozzles = {Nozzle{0.0, 0.0, 0.015}};
-  s.spray = spray;
+  // must stop doing so for a step with liquid work after it: the spray here starts mid-run, and
+  // its drops change the masses and move liquid between touching particles.
+  Scene s = sprayed_rolling_bed();
+  s.spray->start_delay_s = 0.01;
   Simulation whole(s), single(s);
   whole.set_threads(2);
   single.set_threads(2);
@@ -146,7 +134,8 @@ TEST_CASE("a run of steps in one call is bit-identical to the same steps one at 
   const long steps = static_cast<long>(0.02 / whole.time_step().time_step_s);
   whole.step(steps);
   for (long k = 0; k < steps; ++k) single.step(1);
-  REQUIRE(whole.spray_started());
+  REQUIRE(whole.droplets_cast() > 0);
+  REQUIRE(whole.supersaturated() > 0);
   bool identical = whole.time_s() == single.time_s();
   for (std::size_t i = 0; i < whole.size(); ++i)
     identical = identical && whole.positions()[i] == single.positions()[i] &&

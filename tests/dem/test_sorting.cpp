@@ -14,35 +14,6 @@ using namespace scaleup::dem::testing;
 
 namespace {
 
-// A frictional bed of 2400 spheres (above the size from which the sort runs) in a turning
-// periodic slice, settled and rolling: most particles hold contacts whose tangential springs
-// live across many rebuilds. Sprayed with drops large enough to oversaturate the sphere they
-// hit, so that the liquid moves between touching particles too (and the masses with it). The
-// material is 10x softer than Table 1's so that settling takes few steps; the bookkeeping under
-// test does not depend on the stiffness.
-Scene rolling_bed(bool sort) {
-  Scene s;
-  s.drum_diameter_m = 0.1;
-  s.drum_length_m = 0.02;
-  s.axial_boundary = AxialBoundary::periodic;
-  s.speed_rad_per_s = 2.0;
-  s.particle_size.mean_m = 3e-3;
-  s.particle_count = 2400;
-  s.particle.shear_modulus_pa *= 0.1;
-  s.particle.rolling_friction = 0.05;
-  s.wall = s.particle;
-  s.rolling_model = RollingModel::cdt;
-  s.settle_max_s = 0.3;
-  s.liquid = LiquidModel{};
-  SprayModel spray;
-  spray.flow_rate_m3_per_s = 2e-5;
-  spray.droplet_diameter_m = 3e-3;
-  spray.nozzles = {Nozzle{0.01, 0.0, 0.03}};
-  s.spray = spray;
-  s.sort_in_space = sort;
-  return s;
-}
-
 // Largest difference of the liquid held by the same particle (by id) in two runs.
 double largest_liquid_gap_kg(const Simulation& a, const Simulation& b) {
   std::unordered_map<int, double> held;
@@ -71,13 +42,13 @@ double largest_gap_m(const Simulation& a, const Simulation& b) {
 TEST_CASE("renumbering in space changes the order of the particles, not their motion", "[dem][sort]") {
   // Settled and rolling without sorting, then continued from the same checkpoint (which carries
   // the springs) with and without: the two runs start equal to the bit, springs included.
-  Simulation bed(rolling_bed(false));
+  Simulation bed(sprayed_rolling_bed(false));
   bed.settle();
   bed.step(500);
   const std::string path = "sorting_test.bin";
   bed.save_checkpoint(path);
-  Simulation sorted = Simulation::load_checkpoint(rolling_bed(true), path);
-  Simulation unsorted = Simulation::load_checkpoint(rolling_bed(false), path);
+  Simulation sorted = Simulation::load_checkpoint(sprayed_rolling_bed(true), path);
+  Simulation unsorted = Simulation::load_checkpoint(sprayed_rolling_bed(false), path);
   std::remove(path.c_str());
   REQUIRE(unsorted.touching_pairs() > 2 * static_cast<long>(unsorted.size()));
   const long steps = 200;
@@ -106,7 +77,7 @@ TEST_CASE("renumbering in space changes the order of the particles, not their mo
 
   // When the next sort falls is part of the state: a resumed sorted run continues bit for bit.
   sorted.save_checkpoint(path);
-  Simulation resumed = Simulation::load_checkpoint(rolling_bed(true), path);
+  Simulation resumed = Simulation::load_checkpoint(sprayed_rolling_bed(true), path);
   std::remove(path.c_str());
   sorted.step(steps);
   resumed.step(steps);
