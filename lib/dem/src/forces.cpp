@@ -116,12 +116,18 @@ void force_pass(Simulation::Impl& s, AfterForces after) {
       worst = std::max(worst, pairs.worst_overlap);
       pairs_touching += pairs.touching;
 
+      // Plain pointers: through the thread_local scratch and `s`, each array's address was
+      // reloaded after every store.
+      const Vec3* row_force = contacts.row_force.data();
+      const Vec3* row_torque = contacts.row_torque.data();
+      const double* row_rolling = contacts.row_rolling.data();
+      Vec3* wall_shear = s.wall_shear.data();
       for (std::size_t i = lo; i < hi; ++i) {
         const Vec3 xi = p.x[i], vi = p.v[i], wi = p.w[i], vi_end = p.v_end[i];
         const double ri = p.radius[i], mi = p.mass[i];
-        const Vec3 fi = contacts.row_force[i - lo];
-        const Vec3 ti = PairTorque ? contacts.row_torque[i - lo] : Vec3::Zero();
-        const double rolling_i = Rolling == Roll::type_a ? contacts.row_rolling[i - lo] : 0.0;
+        const Vec3 fi = row_force[i - lo];
+        const Vec3 ti = PairTorque ? row_torque[i - lo] : Vec3::Zero();
+        const double rolling_i = Rolling == Roll::type_a ? row_rolling[i - lo] : 0.0;
         WallOut wall;
         const double r2 = xi.x() * xi.x() + xi.y() * xi.y();
         const double inner = drum_r - ri;
@@ -129,9 +135,11 @@ void force_pass(Simulation::Impl& s, AfterForces after) {
           const double r = std::sqrt(r2);
           const Vec3 nrm(-xi.x() / r, -xi.y() / r, 0.0);
           wall_contact<Friction, Rolling>(wc, r - inner, nrm, xi, vi, vi_end, wi, ri, mi, omega,
-                                          s.wall_shear[i], dt, wall);
+                                          wall_shear[i], dt, wall);
         } else if constexpr (Friction) {
-          s.wall_shear[i].setZero();
+          // Most particles are off the wall, their springs already zero: a read, not a store
+          // into every line of the array each step.
+          if (wall_shear[i] != Vec3::Zero()) wall_shear[i].setZero();
         }
         if constexpr (EndWalls) {
           // end_lo/end_hi are 0 and L, or -+infinity when a periodic slice runs the general path:
