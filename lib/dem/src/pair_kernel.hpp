@@ -60,7 +60,7 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
 struct ContactList {
   std::vector<std::uint8_t> touch;
   std::vector<double> dx, dy, dz;
-  std::vector<int> pair;
+  std::vector<int> pair, pair_i, pair_j;
   std::vector<double> sep_x, sep_y, sep_z;
   std::vector<Vec3> own_force, own_torque, their_force, their_torque, new_shear;
   std::vector<double> own_rolling;
@@ -70,6 +70,8 @@ struct ContactList {
     if (touch.size() < static_cast<std::size_t>(pairs)) {
       touch.resize(pairs);
       pair.resize(pairs);
+      pair_i.resize(pairs);
+      pair_j.resize(pairs);
       for (auto* a : {&dx, &dy, &dz, &sep_x, &sep_y, &sep_z}) a->resize(pairs);
       own_force.resize(pairs);
       own_torque.resize(pairs);
@@ -127,6 +129,8 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   contacts.grow(k_hi - k_lo, hi - lo);
   std::uint8_t* touch = contacts.touch.data();  // by k - k_lo
   int* list = contacts.pair.data();
+  int* list_i = contacts.pair_i.data();  // the pairs' particles, compressed with them
+  int* list_j = contacts.pair_j.data();
   // A contact that ended forgets its history and what it gave its partner.
   const auto forget = [&](int k) {
     for (double* a : {shear, partner_force, partner_torque}) store(a, k, V3{0.0, 0.0, 0.0});
@@ -158,6 +162,8 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     _mm_storeu_si128(reinterpret_cast<__m128i*>(touching + k),
                      _mm_mask_blend_epi8(began, now, _mm_set1_epi8(3)));
     _mm512_mask_compressstoreu_epi32(list + count, in, _mm512_add_epi32(_mm512_set1_epi32(k), lane));
+    _mm512_mask_compressstoreu_epi32(list_i + count, in, _mm512_loadu_si512(row + k));
+    _mm512_mask_compressstoreu_epi32(list_j + count, in, _mm512_loadu_si512(partner + k));
     const __mmask8 in_lo = static_cast<__mmask8>(in), in_hi = static_cast<__mmask8>(in >> 8);
     const int mid = count + __builtin_popcount(in_lo);
     for (auto [from, to] : {std::pair{dx, sep_x}, std::pair{dy, sep_y}, std::pair{dz, sep_z}}) {
@@ -171,6 +177,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   for (; k < k_hi; ++k) {
     const std::uint8_t now = touch[k - k_lo], was = touching[k];
     list[count] = k;
+    list_i[count] = row[k], list_j[count] = partner[k];
     sep_x[count] = dx[k - k_lo], sep_y[count] = dy[k - k_lo], sep_z[count] = dz[k - k_lo];
     count += now;
     if (!now && was) forget(k);
@@ -187,7 +194,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
 #pragma omp simd reduction(max : worst)
   for (int q = 0; q < count; ++q) {
     const int k = list[q];
-    const int i = row[k], j = partner[k];
+    const int i = list_i[q], j = list_j[q];
     const V3 d{sep_x[q], sep_y[q], sep_z[q]};
     const double ri = radius_of(i), rj = radius_of(j);
     const double reach = ri + rj;
@@ -269,7 +276,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   if constexpr (Rolling == Roll::type_a) std::fill_n(contacts.row_rolling.begin(), hi - lo, 0.0);
   for (int q = 0; q < count; ++q) {
     const int k = list[q];
-    const int r = row[k] - lo;
+    const int r = list_i[q] - lo;
     nl.partner_force[k] = contacts.their_force[q];
     if constexpr (PairTorque) nl.partner_torque[k] = contacts.their_torque[q];
     if constexpr (Friction) nl.shear[k] = contacts.new_shear[q];
