@@ -161,17 +161,19 @@ void NeighbourList::rebuild(Particles& p) {
           if (xc < 0 || xc >= nx) continue;
           const int cell = (zc * ny + yc) * nx + xc;
           const int k_end = cell_start[cell + 1];
+          // Without a branch per candidate: written in any case, kept by the count. Half the
+          // candidates are j < i and many lie out of reach; with the two branches the rebuild
+          // took 11.5 % of a 1-thread run of the Table 3 slice, without them 9.8 % (perf).
           for (int k = cell_start[cell]; k < k_end; ++k) {
             const int j = items[k];
-            if (j <= i) continue;
+            const bool later = j > i;
             const double reach = ri + radius[j] + skin;
             for (int s = s_lo; s <= s_hi; ++s) {
               Vec3 d = xi - x[j];
               d.z() -= s * L;  // image of j shifted by s L: x_j + s L
-              if (d.squaredNorm() < reach * reach) {
-                out[count] = j;
-                out_image[count++] = static_cast<std::int8_t>(s);
-              }
+              out[count] = j;
+              out_image[count] = static_cast<std::int8_t>(s);
+              count += later & (d.squaredNorm() < reach * reach);
             }
           }
         }
