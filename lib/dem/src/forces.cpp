@@ -79,6 +79,12 @@ void force_pass(Simulation::Impl& s, AfterForces after) {
   long pairs_touching = 0, walls_touching = 0;
   std::atomic<std::size_t> blocks_taken{0}, partners_taken{0};
   std::atomic<double> team_worst{0.0};
+  // The next step's first kick and drift run here only when asked and when no overlap is past the
+  // guard's limit: then the step must stop after its second kick for check_guards() to name the
+  // culprit.
+  const auto runs_ahead = [after](double worst_overlap) {
+    return after == AfterForces::kick_and_drift && !(worst_overlap > max_overlap_fraction);
+  };
 
 #pragma omp parallel num_threads(s.thread_count) if (n >= parallel_threshold) reduction(max : worst, moved) \
     reduction(+ : pairs_touching, walls_touching)
@@ -162,12 +168,11 @@ void force_pass(Simulation::Impl& s, AfterForces after) {
       }
     }
 
-    // The team's largest overlap, known to every thread after the barrier: above the guard's
-    // limit, the step must stop after its second kick for check_guards() to name the culprit.
+    // The team's largest overlap, known to every thread after the barrier.
     for (double seen = team_worst.load(); worst > seen && !team_worst.compare_exchange_weak(seen, worst);) {
     }
 #pragma omp barrier
-    const bool ahead = after == AfterForces::kick_and_drift && !(team_worst.load() > max_overlap_fraction);
+    const bool ahead = runs_ahead(team_worst.load());
     // Gather what each particle received as a partner, in pair order; then the kicks (and drift)
     // of the chunk, whose forces are now complete.
     split_from_both_ends(partners_taken, n, particle_chunk, [&](std::size_t lo, std::size_t hi) {
@@ -192,7 +197,7 @@ void force_pass(Simulation::Impl& s, AfterForces after) {
       moved = std::max(moved, nl.largest_move2(p, lo, hi));
     });
   }
-  s.drifted_ahead = after == AfterForces::kick_and_drift && !(worst > max_overlap_fraction);
+  s.drifted_ahead = runs_ahead(worst);
   s.rebuild_due = s.drifted_ahead && nl.moved_past_half_skin(p, moved);
   s.max_overlap_last = worst;
   s.max_overlap_seen = std::max(s.max_overlap_seen, worst);

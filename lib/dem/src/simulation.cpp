@@ -145,13 +145,16 @@ void Simulation::Impl::run(long steps) {
   for (long k = 0; k < steps; ++k) step(k + 1 < steps);
 }
 
-// True when step() will have nothing to do after this step's second kick: the three tests at its
-// end, made with the time the step will end at.
+// What step() does after its second kick, asked at the time the step ends: before the step by
+// nothing_after_step(), after it by step() itself.
+bool Simulation::Impl::spray_due(double step_end_s) const {
+  return scene.spray && !spray_end && !settling && step_end_s - rotation_start >= scene.spray->start_delay_s;
+}
+bool Simulation::Impl::transfer_due() const {
+  return supersaturated > 0 || (!scene.skip.liquid && !liquid.empty());
+}
 bool Simulation::Impl::nothing_after_step() const {
-  const bool spray_due = scene.spray && !spray_end && !settling &&
-                         (time + dt) - rotation_start >= scene.spray->start_delay_s;
-  const bool transfer_due = supersaturated > 0 || (!scene.skip.liquid && !liquid.empty());
-  return !spray_due && !transfer_due && !(replay && !settling);
+  return !spray_due(time + dt) && !transfer_due() && !(replay && !settling);
 }
 
 void Simulation::Impl::step(bool run_ahead) {
@@ -178,9 +181,8 @@ void Simulation::Impl::step(bool run_ahead) {
   if (max_overlap_last > max_overlap_fraction) check_guards();
   // Liquid changes masses, so it comes after the step's second kick; none of it runs before the
   // spray starts (no liquid) or while no particle is supersaturated (no transfer).
-  if (scene.spray && !spray_end && !settling && time - rotation_start >= scene.spray->start_delay_s)
-    spray_step();
-  if (supersaturated > 0 || (!scene.skip.liquid && !liquid.empty())) transfer_step();
+  if (spray_due(time)) spray_step();
+  if (transfer_due()) transfer_step();
   if (replay && !settling) replay_after_live_step();
 }
 

@@ -87,6 +87,8 @@ struct Simulation::Impl {
   void drift_range(double h, std::size_t lo, std::size_t hi);
   void run(long steps);
   void step(bool run_ahead = false);
+  bool spray_due(double step_end_s) const;
+  bool transfer_due() const;
   bool nothing_after_step() const;
   void check_guards();
   void setup_liquid();
