@@ -21,5 +21,14 @@ endfunction()
 
 scaleup_test(scaling scaleup_scaling)
 scaleup_test(dem scaleup_dem OpenMP::OpenMP_CXX)
+# Tests that compile lib/dem's private kernels (pair_kernel.hpp, neighbours.hpp, contact_law.hpp)
+# build them with the library's own options (-march=native ...): the inline code they share with
+# it is then the same code, and the pair pass under test is the one the engine runs.
+get_target_property(dem_options scaleup_dem COMPILE_OPTIONS)
+set_source_files_properties(dem/test_pair_kernel.cpp dem/test_neighbours.cpp dem/test_chung_ooi.cpp
+  PROPERTIES COMPILE_OPTIONS "${dem_options}")
 scaleup_test(rsd scaleup_rsd)
 scaleup_test(cli scaleup_report nlohmann_json::nlohmann_json)
+
+# The fuzz targets' corpora replayed as tests (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

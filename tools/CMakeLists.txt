@@ -9,5 +9,6 @@ target_compile_definitions(scaleup PRIVATE SCALEUP_VERSION="${PROJECT_VERSION}")
 file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
 add_library(scaleup_report STATIC ${report_sources})
 target_include_directories(scaleup_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/report)
-target_link_libraries(scaleup_report PUBLIC nlohmann_json::nlohmann_json)
+# scaleup_scaling for InputError: an output folder the user cannot use is bad input (exit 2).
+target_link_libraries(scaleup_report PUBLIC nlohmann_json::nlohmann_json scaleup_scaling)
 target_link_libraries(scaleup PRIVATE scaleup_report)

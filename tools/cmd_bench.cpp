@@ -3,6 +3,7 @@
 // settings against it, and DIR/fidelity.json and fidelity.svg with the table and Pareto front.
 #include "commands.hpp"
 #include "fidelity_bench.hpp"
+#include "option_checks.hpp"
 #include "output_files.hpp"
 #include "verify_runs.hpp"
 
@@ -28,6 +29,9 @@ struct BenchOptions {
   long seed = 1;
   bool quick = false;
 };
+
+constexpr Limits plant_scale_limits{1, scale_limits.high, true, false, "", 1.0,
+                                    "the plant is the larger drum"};
 
 constexpr const char* full_input = "data/experiments/fidelity_reference_lab.json";
 constexpr const char* quick_input = "data/experiments/fidelity_quick_lab.json";
@@ -62,17 +66,11 @@ ScaleRun scale_run(const RunResult& r, const Planned& p) {
 
 void run_bench(BenchOptions o) {
   const auto start = std::chrono::steady_clock::now();
-  if (o.replicates < 2)
-    throw InputError("--replicates = " + std::to_string(o.replicates) +
-                     ": must be at least 2 (the noise floor compares replicates)");
-  if (o.cores < 0) throw InputError("--cores = " + std::to_string(o.cores) + ": must be >= 0");
-  if (!(o.scale > 1))
-    throw InputError("--scale = " + std::to_string(o.scale) + ": the plant must be larger (> 1)");
+  // The numeric options were checked while the command line was parsed (add_bench_command).
   if (o.out_dir.empty()) throw InputError("--out = \"\": give a directory");
   if (o.input_file.empty()) o.input_file = o.quick ? quick_input : full_input;
   if (o.settle.empty()) o.settle = o.quick ? "0.2 s" : "1 s";
-  const double settle = parse_quantity(json(o.settle), Dimension::time, "--settle");
-  if (!(settle > 0)) throw InputError("--settle = \"" + o.settle + "\": must be above 0");
+  const double settle = option_value("--settle", o.settle, Dimension::time, 1.0, settle_limits);
 
   json dem_block;
   const json input = read_json_file(o.input_file);
@@ -120,10 +118,11 @@ void run_bench(BenchOptions o) {
   std::vector<RunJob> sorted;
   for (std::size_t j : order) sorted.push_back(jobs[j]);
   const RunPlan plan = plan_runs(sorted, cores);
+  // The folder before the plan line: a --out that cannot be made is then the only line.
+  make_directory(o.out_dir);
   std::fprintf(stderr, "scaleup bench fidelity: %zu settings, %zu runs (%d at a time), %.3g "
                "particle-steps planned, about %s\n", knobs.size(), jobs.size(), plan.workers,
                plan.planned_particle_steps, duration_text(plan.eta_s).c_str());
-  make_directory(o.out_dir);
   install_stop_handlers();
   std::vector<RunResult> done;
   try {
@@ -192,13 +191,20 @@ void add_bench_command(CLI::App& app) {
                 std::string("reference lab case (default ") + full_input + ", or " + quick_input +
                     " with --quick)");
   f->add_option("--out", o->out_dir, "output directory (default bench)")->type_name("DIR");
-  f->add_option("--replicates", o->replicates,
-                "reference runs per scale, for the noise floor (default 3; at least 2)");
+  // At least 2: the noise floor compares replicates.
+  whole_in(f->add_option("--replicates", o->replicates,
+                         "reference runs per scale, for the noise floor (default 3; at least 2)"),
+           2, max_replicates);
   f->add_flag("--quick", o->quick, "a tiny scene and three knob settings (the test suite's)");
-  f->add_option("--cores", o->cores, "cores to use (default: all)");
-  f->add_option("--scale", o->scale, "plant / lab diameter ratio (default 2)");
-  f->add_option("--seed", o->seed, "replicate k uses seed + k, knob runs seed + replicates");
-  f->add_option("--settle", o->settle, "longest settling (default 1 s; 0.2 s with --quick)");
+  whole_in(f->add_option("--cores", o->cores, "cores to use (default: all)"), 1, max_cores);
+  number_in(f->add_option("--scale", o->scale, "plant / lab diameter ratio (default 2)"),
+            plant_scale_limits);
+  whole_in(f->add_option("--seed", o->seed,
+                         "replicate k uses seed + k, knob runs seed + replicates"),
+           0, max_seed);
+  quantity_in(f->add_option("--settle", o->settle,
+                            "longest settling (default 1 s; 0.2 s with --quick)"),
+              Dimension::time, settle_limits);
   f->callback([o] { run_bench(*o); });
 }
 

@@ -1,6 +1,7 @@
 // `scaleup check PROPOSAL.json [--tolerance T] [--json]`: are a stated lab and plant similar?
 #include "commands.hpp"
 #include "design_text.hpp"
+#include "option_checks.hpp"
 
 #include "scaleup/scaling.hpp"
 
@@ -11,19 +12,15 @@ namespace scaleup::cli {
 namespace {
 
 struct CheckOptions {
-  std::string proposal_file, tolerance = "2%";
+  std::string proposal_file;
+  std::optional<double> tolerance;  // checked while the command line is parsed
   bool json = false;
 };
 
 void run_check(const CheckOptions& o) {
   if (o.proposal_file.empty())
     throw InputError("PROPOSAL.json: missing (scaleup check PROPOSAL.json)");
-  // "2%" and "0.02" are the same tolerance; a bare 2 would be 200 % and is refused below.
-  const double tolerance =
-      option_quantity("--tolerance", o.tolerance, Dimension::dimensionless, 1.0);
-  if (!(tolerance < 1.0))
-    throw InputError("--tolerance = " + show_value(o.tolerance) +
-                     ": must be below 1 (a fraction like 0.02, or a percentage like 2%)");
+  const double tolerance = o.tolerance.value_or(0.02);
   const CheckReport report = check_proposal(read_json_file(o.proposal_file), tolerance);
   // Built and checked for non-finite numbers (to_json) before anything is printed.
   const nlohmann::json document = to_json(report);
@@ -44,9 +41,11 @@ void add_check_command(CLI::App& app) {
                   "proposal: {\"lab\": {...}, \"plant\": {...}} in the lab-case format, optional "
                   "\"stated_groups\" (values a source prints for the groups)")
       ->type_name("FILE");
-  cmd->add_option("--tolerance", options->tolerance,
-                  "largest relative deviation plant/lab - 1 that counts as kept: a fraction "
-                  "(0.02) or a percentage (2%); default 2%")
+  // "2%" and "0.02" are the same tolerance; a bare 2 would be 200 % and is refused.
+  add_quantity(cmd, "--tolerance", options->tolerance, Dimension::dimensionless, 1.0,
+               tolerance_limits,
+               "largest relative deviation plant/lab - 1 that counts as kept: a fraction "
+               "(0.02) or a percentage (2%); default 2%")
       ->type_name("FRACTION");
   cmd->add_flag("--json", options->json,
                 "print one JSON document (SI units in the key names) instead of the table");

@@ -31,17 +31,22 @@ void run_export_liggghts(const ExportOptions& o) {
     deck.settle_s = parse_quantity(o.settle, Dimension::time, "--settle");
     if (!(*deck.settle_s >= 0.0))
       throw InputError("--settle = " + o.settle + ": must be a time >= 0");
+    deck.settle_given = "--settle = " + o.settle;
   }
   if (!o.revolutions.empty()) {
     deck.revolutions = parse_quantity(o.revolutions, Dimension::dimensionless, "--revolutions");
     if (!(*deck.revolutions > 0.0))
       throw InputError("--revolutions = " + o.revolutions + ": must be > 0");
+    deck.revolutions_given = "--revolutions = " + o.revolutions;
   }
-  if (!o.dump_every.empty())
+  if (!o.dump_every.empty()) {
     deck.dump_every_s =
         parse_interval("--dump-every", o.dump_every).seconds(scene.speed_rad_per_s, "--dump-every");
-  if (o.bench_steps < 0)
-    throw InputError("--bench-steps = " + std::to_string(o.bench_steps) + ": must be >= 0");
+    deck.dump_every_given = "--dump-every = " + o.dump_every;
+  }
+  if (o.bench_steps < 0 || static_cast<double>(o.bench_steps) > max_deck_steps)
+    throw InputError("--bench-steps = " + std::to_string(o.bench_steps) +
+                     ": must be >= 0 and at most 1e12");
   deck.bench_steps = o.bench_steps;
   const bool cdt = scene.rolling_model == dem::RollingModel::cdt;
   if (cdt && o.rolling == "torque")
@@ -62,6 +67,10 @@ void run_export_liggghts(const ExportOptions& o) {
   // The deck last: its presence says that the mesh it reads is in place.
   write_file_atomically(o.out_dir + "/drum.stl", mesh.stl);
   write_file_atomically(o.out_dir + "/in.drum", text);
+  // Also in the deck's header; said here too, because a deck that silently lost the spray would
+  // be compared with a run that had one.
+  for (const std::string& item : deck_omissions(scene, deck))
+    std::fprintf(stderr, "scaleup: note: in.drum: %s\n", item.c_str());
   std::printf(
       "wrote %s/in.drum and drum.stl (%ld facets: %d around x %d along the axis%s; facets within "
       "%.3g m "
@@ -83,7 +92,9 @@ void add_export_command(CLI::App& app) {
       "rotating mesh: insert the particle count, settle run.settle with the drum at rest, turn it "
       "run.revolutions and dump positions (dump_*.txt: id x y z radius vx vy vz) every 1/20 "
       "revolution of the last one. The deck's header lists where the physics of the two codes "
-      "differs. Exit codes: 0 written, 2 bad input (one line naming the key).");
+      "differs and every part of the scene the deck does not carry (spray, liquid, sampling, "
+      "replay, ...), which stderr also names, one 'scaleup: note:' line each. Exit codes: 0 "
+      "written, 2 bad input (one line naming the key).");
   cmd->add_option("SCENE.json", options->scene_file, "scene file (as for scaleup simulate)")
       ->type_name("FILE");
   cmd->add_option("--out", options->out_dir, "output directory, created if missing (required)")

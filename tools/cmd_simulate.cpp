@@ -1,6 +1,7 @@
 // `scaleup simulate SCENE.json --out DIR [--threads T] [--sample-every I] [--dump-every I]`: one
 // DEM run of a scene, its summary, time series and snapshots.
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "output_files.hpp"
 #include "simulate_run.hpp"
 
@@ -113,15 +114,24 @@ void print_dry_run(const dem::Scene& scene, int threads) {
   std::printf("%s\n", j.dump(2).c_str());
 }
 
+// Refused while the command line is parsed, before the scene is read.
+CLI::Option* interval_option(CLI::Option* option) {
+  const std::string name = option->get_name();
+  return option->check(CLI::Validator(
+      [name](std::string& text) {
+        parse_interval(name, text);
+        return std::string();
+      },
+      ""));
+}
+
 void run_simulate(const SimulateOptions& o) {
   if (o.scene_file.empty())
     throw InputError("SCENE.json: missing (scaleup simulate SCENE.json --out DIR)");
   const nlohmann::json scene_json = read_json_file(o.scene_file);
   const dem::Scene scene = dem::read_scene(scene_json);
   RunOptions run;
-  run.threads = o.threads_given ? o.threads : omp_get_max_threads();
-  if (run.threads < 1)
-    throw InputError("--threads = " + std::to_string(o.threads) + ": must be at least 1");
+  run.threads = o.threads_given ? o.threads : omp_get_max_threads();  // checked when parsed
   run.sample_every = parse_interval("--sample-every", o.sample_every);
   if (!o.dump_every.empty()) run.dump_every = parse_interval("--dump-every", o.dump_every);
   if (o.dry_run) return print_dry_run(scene, run.threads);
@@ -187,24 +197,25 @@ void add_simulate_command(CLI::App& app) {
                   "output directory, created if missing: summary.json, timeseries.csv, "
                   "snapshot_NNNNNN.vtk (required unless --dry-run)")
       ->type_name("DIR");
-  CLI::Option* threads =
+  CLI::Option* threads = whole_in(
       cmd->add_option(
              "--threads", options->threads,
              "OpenMP threads for the force and integration loops (results are identical for "
              "any count); default: all available (OMP_NUM_THREADS or the cores)")
-          ->type_name("T");
-  cmd->add_option("--sample-every", options->sample_every,
+          ->type_name("T"),
+      1, max_cores);
+  interval_option(cmd->add_option("--sample-every", options->sample_every,
                   "interval of rotation between samples of the observables (timeseries.csv rows "
                   "and the last-revolution averages): revolutions (\"0.05 rev\") or time "
                   "(\"0.1 s\", \"20 ms\"); default 0.05 rev. The settled bed and the end are "
                   "always sampled")
-      ->type_name("INTERVAL");
-  cmd->add_option("--dump-every", options->dump_every,
+      ->type_name("INTERVAL"));
+  interval_option(cmd->add_option("--dump-every", options->dump_every,
                   "write a particle snapshot DIR/snapshot_NNNNNN.vtk (legacy VTK for ParaView: "
                   "positions in m, velocity in m/s, radius in m, id) every INTERVAL of rotation: "
                   "revolutions (\"0.5 rev\") or time (\"0.1 s\"); NNNNNN = k for the k-th "
                   "interval, 000000 = the settled bed when the drum starts; none by default")
-      ->type_name("INTERVAL");
+      ->type_name("INTERVAL"));
   cmd->add_flag("--dry-run", options->dry_run,
                 "read the scene, fill the drum and print the plan as JSON on stdout (particles, "
                 "time step in s, Rayleigh and Hertz times in s, planned steps); run nothing, "

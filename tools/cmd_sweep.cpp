@@ -2,6 +2,7 @@
 // `scaleup sweep size LAB.json --diameter-ratios 10,20,40 --out DIR` (Sec. 5.2, Fig. 15): each
 // point one slice run of the lab case.
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "output_files.hpp"
 #include "scene_builder.hpp"
 #include "svg_plot.hpp"
@@ -21,11 +22,8 @@ namespace {
 
 using nlohmann::json;
 
-std::string num(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  return buffer;
-}
+// --rpm is a bare number in rpm: speed_limits, read in rpm.
+constexpr Limits rpm_limits{0, speed_limits.high / rpm_si, true, false, "rpm"};
 
 struct SweepOptions {
   std::string lab_file, out_dir, settle = "1 s", particle_diameter;
@@ -62,11 +60,12 @@ std::vector<RunResult> run_points(const std::vector<Point>& points, const SweepO
 
 Fidelity fidelity_of(const SweepOptions& o) {
   Fidelity f;
-  f.settle_max_s = parse_quantity(json(o.settle), Dimension::time, "--settle");
+  // Each was checked while the command line was parsed (add_sweep_command); this converts.
+  f.settle_max_s = option_value("--settle", o.settle, Dimension::time, 1.0, settle_limits);
   f.extra_revolutions = o.extra_revolutions;
   if (!o.particle_diameter.empty())
-    f.particle_diameter_m = parse_quantity(json(o.particle_diameter), Dimension::length,
-                                           "--particle-diameter");
+    f.particle_diameter_m = option_value("--particle-diameter", o.particle_diameter,
+                                         Dimension::length, 1.0, particle_diameter_limits);
   return f;
 }
 
@@ -85,8 +84,6 @@ void run_froude(const SweepOptions& o) {
   DemSettings dem;
   const DrumSetting lab = read_lab(o, dem);
   if (o.rpm.empty()) throw InputError("--rpm: give the speeds, e.g. 1,5,10,15,20,25,50");
-  for (double r : o.rpm)
-    if (!(r > 0)) throw InputError("--rpm = " + num(r) + ": speeds must be above 0");
   const Fidelity f = fidelity_of(o);
   std::vector<Point> points;
   for (double r : o.rpm) {
@@ -150,10 +147,6 @@ void run_size(const SweepOptions& o) {
   DemSettings dem;
   const DrumSetting lab = read_lab(o, dem);
   if (o.diameter_ratios.empty()) throw InputError("--diameter-ratios: give D/d values");
-  for (double r : o.diameter_ratios)
-    if (!(r >= 2)) throw InputError("--diameter-ratios = " + num(r) + ": D/d must be at least 2");
-  for (double n : o.scales)
-    if (!(n > 0)) throw InputError("--scales = " + num(n) + ": scale factors must be above 0");
   std::vector<Point> points;
   for (double ratio : o.diameter_ratios)
     for (double n : o.scales) {
@@ -199,9 +192,11 @@ void run_size(const SweepOptions& o) {
 void common(CLI::App* cmd, SweepOptions& o) {
   cmd->add_option("LAB.json", o.lab_file, "lab case")->required();
   cmd->add_option("--out", o.out_dir, "output directory")->required();
-  cmd->add_option("--settle", o.settle, "longest settling (default 1 s)");
-  cmd->add_option("--extra-revolutions", o.extra_revolutions, "after the end of spray");
-  cmd->add_option("--seed", o.seed, "seed of every run (default 1)");
+  quantity_in(cmd->add_option("--settle", o.settle, "longest settling (default 1 s)"),
+              Dimension::time, settle_limits);
+  number_in(cmd->add_option("--extra-revolutions", o.extra_revolutions, "after the end of spray"),
+            extra_revolutions_limits);
+  whole_in(cmd->add_option("--seed", o.seed, "seed of every run (default 1)"), 0, max_seed);
 }
 
 }  // namespace
@@ -213,13 +208,18 @@ void add_sweep_command(CLI::App& app) {
   CLI::App* froude = sweep->add_subcommand(
       "froude", "RSD at end of spray against log10(Fr), its 2nd-order fit and the optimal Fr");
   common(froude, *o);
-  froude->add_option("--rpm", o->rpm, "speeds in rpm")->delimiter(',');
-  froude->add_option("--particle-diameter", o->particle_diameter, "coarse-grained d");
+  number_in(froude->add_option("--rpm", o->rpm, "speeds in rpm")->delimiter(','), rpm_limits);
+  quantity_in(froude->add_option("--particle-diameter", o->particle_diameter, "coarse-grained d"),
+              Dimension::length, particle_diameter_limits);
   froude->callback([o] { run_froude(*o); });
   CLI::App* size = sweep->add_subcommand("size", "RSD curves for several D/d and drum sizes");
   common(size, *o);
-  size->add_option("--diameter-ratios", o->diameter_ratios, "D/d values")->delimiter(',');
-  size->add_option("--scales", o->scales, "drum scale factors (default 1,2)")->delimiter(',');
+  number_in(size->add_option("--diameter-ratios", o->diameter_ratios, "D/d values")
+                ->delimiter(','),
+            diameter_ratio_limits);
+  number_in(size->add_option("--scales", o->scales, "drum scale factors (default 1,2)")
+                ->delimiter(','),
+            scale_limits);
   size->callback([o] { run_size(*o); });
 }
 

@@ -2,14 +2,19 @@
 // the design's two scales simulated by DEM, and whether their RSD curves collapse (Secs. 4.3, 5.1).
 #include "commands.hpp"
 #include "fidelity_options.hpp"
+#include "option_checks.hpp"
 #include "output_files.hpp"
 #include "scene_builder.hpp"
+#include "simulate_run_state.hpp"
 #include "verify_report.hpp"
 #include "verify_runs.hpp"
 
 #include "scaleup/scaling.hpp"
 
 #include <chrono>
+#include <climits>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -38,19 +43,75 @@ json options_json(const VerifyOptions& o) {
           {"length", o.length}, {"replicates", o.replicates}, {"seed", o.seed}};
 }
 
-VerifyOptions options_from(const json& j, const VerifyOptions& given) {
+// invocation.json is a file in the user's folder by the time it is read back: each field is
+// read with its type checked (a missing key or a wrong type read past an array once), and a bad
+// one is refused naming the file and the key.
+struct SavedOptions {
+  const json& j;
+  std::string file;
+
+  [[noreturn]] void fail(const std::string& key, const char* why) const {
+    throw InputError(file + ": options" + (key.empty() ? "" : "." + key) + ": " + why +
+                     " (damaged; start the run again without --resume)");
+  }
+  const json& at(const char* key) const {
+    const auto it = j.find(key);
+    if (it == j.end()) fail(key, "missing");
+    return *it;
+  }
+  std::string text(const char* key) const {
+    const json& v = at(key);
+    if (!v.is_string()) fail(key, "expected a string");
+    return v.get<std::string>();
+  }
+  std::int64_t integer(const char* key, std::int64_t lo, std::int64_t hi) const {
+    const json& v = at(key);
+    if (!v.is_number_integer()) fail(key, "expected an integer");
+    if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
+                               : v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi)
+      fail(key, "out of range");
+    return v.get<std::int64_t>();
+  }
+  // Keys fidelity_options_from reads, with their types, taken from what options_json writes.
+  void check_fidelity() const {
+    const json& f = at("fidelity");
+    if (!f.is_object()) fail("fidelity", "expected an object");
+    const json defaults = to_json(FidelityOptions{});  // kept: items() only refers to it
+    for (const auto& [key, default_value] : defaults.items()) {
+      const auto it = f.find(key);
+      if (it == f.end()) continue;  // fidelity_options_from keeps the default
+      const bool is_text = default_value.is_string();
+      if (is_text ? !it->is_string() : !(it->is_null() || it->is_number()))
+        fail("fidelity." + key, is_text ? "expected a string" : "expected a number or null");
+    }
+  }
+};
+
+VerifyOptions options_from(const json& j, const VerifyOptions& given, const std::string& file) {
+  const SavedOptions saved{j, file};
+  if (!j.is_object()) saved.fail("", "expected an object");
   VerifyOptions o = given;
-  o.input_file = j["input_file"], o.tolerance = j["tolerance"];
-  o.checkpoint_every = j["checkpoint_every"];
-  o.fidelity = fidelity_options_from(j["fidelity"]);
-  o.scale = j["scale"].is_null() ? std::nullopt : std::optional<double>(j["scale"].get<double>());
-  o.diameter = j["diameter"], o.length = j["length"], o.replicates = j["replicates"];
-  o.seed = j["seed"];
+  o.input_file = saved.text("input_file");
+  o.tolerance = saved.text("tolerance");
+  o.checkpoint_every = saved.text("checkpoint_every");
+  saved.check_fidelity();
+  o.fidelity = fidelity_options_from(j.at("fidelity"));
+  const json& scale = saved.at("scale");
+  if (!scale.is_null() && !(scale.is_number() && std::isfinite(scale.get<double>())))
+    saved.fail("scale", "expected a number or null");
+  o.scale = scale.is_null() ? std::nullopt : std::optional<double>(scale.get<double>());
+  o.diameter = saved.text("diameter");
+  o.length = saved.text("length");
+  o.replicates = static_cast<int>(saved.integer("replicates", INT_MIN, INT_MAX));
+  o.seed = static_cast<long>(saved.integer("seed", LONG_MIN, LONG_MAX));
   return o;
 }
 
+// For a run's checkpoints, in wall time.
+constexpr Limits checkpoint_limits{0, 7 * 24 * 3600, true, false, "h", 3600};
+
 double option_length(const std::string& option, const std::string& text) {
-  return parse_quantity(json(text), Dimension::length, option);
+  return option_value(option, text, Dimension::length, 1.0, drum_length_limits);
 }
 
 struct Scales {
@@ -65,7 +126,8 @@ Scales design_scales(const json& input, const VerifyOptions& o) {
   if (input.is_object() && input.contains("lab") && input.contains("plant")) {
     if (o.scale || !o.diameter.empty() || !o.length.empty())
       throw InputError("--scale/--diameter/--length: a proposal states its plant; give none");
-    const double tol = parse_quantity(json(o.tolerance), Dimension::dimensionless, "--tolerance");
+    const double tol =
+        option_value("--tolerance", o.tolerance, Dimension::dimensionless, 1.0, tolerance_limits);
     const CheckReport r = check_proposal(input, tol);
     s.lab = r.lab, s.plant = r.plant, s.design = to_json(r), s.mode = "proposal";
     for (const Comparison& c : r.groups)
@@ -73,15 +135,16 @@ Scales design_scales(const json& input, const VerifyOptions& o) {
     return s;
   }
   PlantRequest request;
-  request.scale = o.scale;
+  if (o.scale) request.scale = checked("--scale", *o.scale, scale_limits);
   if (!o.diameter.empty()) request.diameter_m = option_length("--diameter", o.diameter);
   if (!o.length.empty()) request.length_m = option_length("--length", o.length);
+  // --length first: without --diameter it is the option that is wrong, not a missing --scale.
+  if (request.length_m && !request.diameter_m)
+    throw InputError("--length: only with --diameter");
   if (!request.scale && !request.diameter_m)
     throw InputError("--scale or --diameter: give one for a lab case (or give a PROPOSAL.json)");
   if (request.scale && request.diameter_m)
     throw InputError("--scale and --diameter: give one of them");
-  if (request.length_m && !request.diameter_m)
-    throw InputError("--length: only with --diameter");
   s.lab = read_drum_setting(input);
   const Design d = design_plant(s.lab, request);
   s.plant = d.plant, s.design = to_json(d), s.mode = "lab case, designed plant";
@@ -103,20 +166,35 @@ void run_verify(VerifyOptions o) {
   json input, dem_block;
   const bool resume = !o.resume_dir.empty();
   if (resume) {
-    const json inv = read_json_file(o.resume_dir + "/invocation.json");
-    o = options_from(inv.at("options"), o);
+    const std::string file = o.resume_dir + "/invocation.json";
+    const json inv = read_json_file(file);
+    if (!inv.is_object() || !inv.contains("options") || !inv.contains("input"))
+      throw InputError(file + ": expected an object with \"options\" and \"input\" (damaged; "
+                       "start the run again without --resume)");
+    o = options_from(inv.at("options"), o, file);
     input = inv.at("input");
     o.out_dir = o.resume_dir;
+    // Checked before the plan is printed, so that a damaged checkpoint gives one line.
+    std::error_code ec;
+    const std::string suffix = ".state.json";
+    for (const auto& e : std::filesystem::directory_iterator(o.resume_dir + "/checkpoints", ec)) {
+      const std::string p = e.path().string();
+      const std::size_t stem = p.size() - std::min(p.size(), suffix.size());
+      if (stem > 0 && p.compare(stem, std::string::npos, suffix) == 0)
+        check_run_state(p.substr(0, stem));
+    }
   } else {
-    if (o.input_file.empty()) throw InputError("LAB.json: missing (or give --resume DIR)");
+    if (o.input_file.empty()) throw InputError("INPUT.json: missing (or give --resume DIR)");
     input = read_json_file(o.input_file);
   }
-  if (o.replicates < 1) throw InputError("--replicates: must be at least 1");
+  // Checked on the command line too; again here for the options a resumed run reads back.
+  checked_whole("--replicates", o.replicates, 1, max_replicates);
+  checked_whole("--seed", o.seed, 0, max_seed);
   const json lib_input = without_dem_block(input, dem_block);
   const DemSettings dem_settings = read_dem_settings(dem_block);
   const Fidelity fidelity = fidelity_from(o.fidelity);
-  const double checkpoint_s =
-      parse_quantity(json(o.checkpoint_every), Dimension::time, "--checkpoint-every");
+  const double checkpoint_s = option_value("--checkpoint-every", o.checkpoint_every,
+                                           Dimension::time, 1.0, checkpoint_limits);
   const Scales sc = design_scales(lib_input, o);
   if (!o.dry_run && o.out_dir.empty()) throw InputError("--out: missing (the report directory)");
 
@@ -152,11 +230,12 @@ void run_verify(VerifyOptions o) {
     std::printf("%s\n", planned.dump(2).c_str());
     return;
   }
+  // The folder before the plan line: a --out that cannot be made is then the only line.
+  make_directory(o.out_dir);
   std::fprintf(stderr, "scaleup verify: %zu runs (%d at a time, %d thread(s) each), %.3g "
                "particle-steps planned, about %s at %.0e particle-steps/s per core\n",
                jobs.size(), plan.workers, plan.threads_per_run, plan.planned_particle_steps,
                duration_text(plan.eta_s).c_str(), particle_steps_per_core_second);
-  make_directory(o.out_dir);
   if (!resume) {
     remove_earlier_outputs(o.out_dir);
     make_directory(o.out_dir + "/checkpoints");
@@ -222,17 +301,28 @@ void add_verify_command(CLI::App& app) {
       "checkpoints every --checkpoint-every and on SIGINT/SIGTERM (exit 130; continue with "
       "--resume DIR). Exit codes: 0 done, 2 bad input, 3 a guard stopped a run, 130 stopped.");
   cmd->add_option("INPUT.json", o->input_file, "lab case, or proposal {\"lab\", \"plant\"}");
-  cmd->add_option("--scale", o->scale, "plant / lab diameter ratio N (lab case)");
-  cmd->add_option("--diameter", o->diameter, "plant diameter, e.g. \"40 cm\" (lab case)");
-  cmd->add_option("--length", o->length, "plant length (with --diameter)");
+  number_in(cmd->add_option("--scale", o->scale, "plant / lab diameter ratio N (lab case)"),
+            scale_limits);
+  quantity_in(cmd->add_option("--diameter", o->diameter,
+                              "plant diameter, e.g. \"40 cm\" (lab case)"),
+              Dimension::length, drum_length_limits);
+  quantity_in(cmd->add_option("--length", o->length, "plant length (with --diameter)"),
+              Dimension::length, drum_length_limits);
   cmd->add_option("--out", o->out_dir, "report directory, created if missing")->type_name("DIR");
   cmd->add_flag("--json", o->json_out, "the stdout summary as JSON");
   add_fidelity_options(cmd, o->fidelity);
-  cmd->add_option("--replicates", o->replicates, "seeds per scale (default 1; >= 2: noise band)");
-  cmd->add_option("--seed", o->seed, "base seed: replicate k uses seed + k (default 1)");
-  cmd->add_option("--tolerance", o->tolerance, "group tolerance of a proposal (default 2%)");
-  cmd->add_option("--cores", o->cores, "cores to use (default: all)");
-  cmd->add_option("--checkpoint-every", o->checkpoint_every, "wall time (default \"5 min\")");
+  whole_in(cmd->add_option("--replicates", o->replicates,
+                           "seeds per scale (default 1; >= 2: noise band)"),
+           1, max_replicates);
+  whole_in(cmd->add_option("--seed", o->seed, "base seed: replicate k uses seed + k (default 1)"),
+           0, max_seed);
+  quantity_in(cmd->add_option("--tolerance", o->tolerance,
+                              "group tolerance of a proposal (default 2%)"),
+              Dimension::dimensionless, tolerance_limits);
+  whole_in(cmd->add_option("--cores", o->cores, "cores to use (default: all)"), 1, max_cores);
+  quantity_in(cmd->add_option("--checkpoint-every", o->checkpoint_every,
+                              "wall time (default \"5 min\")"),
+              Dimension::time, checkpoint_limits);
   cmd->add_option("--resume", o->resume_dir, "continue the stopped run in DIR")->type_name("DIR");
   cmd->add_flag("--dry-run", o->dry_run, "print the plan (particles, particle-steps, ETA) only");
   cmd->callback([o] { run_verify(*o); });

@@ -9,27 +9,6 @@
 
 namespace scaleup::cli {
 
-double option_quantity(std::string_view option, const std::string& text, Dimension dimension,
-                       double bare_to_si) {
-  const std::string name(option);
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  const double number = std::strtod(begin, &end);
-  std::string_view rest(end);
-  while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
-  double value = 0;
-  if (end != begin && rest.empty()) {
-    if (!std::isfinite(number))
-      throw InputError(name + " = " + show_value(text) + ": not a finite number");
-    value = number * bare_to_si;
-  } else {
-    value = parse_quantity(nlohmann::json(text), dimension, name);
-  }
-  if (!(value > 0.0))
-    throw InputError(name + " = " + show_value(text) + ": must be greater than zero");
-  return value;
-}
-
 namespace {
 
 std::string num(const char* format, double x) {

@@ -56,8 +56,12 @@ double youngs_modulus_pa(const dem::Material& m) {
 long particle_count(const dem::Scene& s) {
   if (s.particle_count) return *s.particle_count;
   const double drum_volume_m3 = pi * 0.25 * s.drum_diameter_m * s.drum_diameter_m * s.drum_length_m;
-  return std::max(1L, std::lround(*s.fill_level * drum_volume_m3 * s.packing_fraction /
-                                  s.particle_size.mean_volume_m3()));
+  const double count =
+      *s.fill_level * drum_volume_m3 * s.packing_fraction / s.particle_size.mean_volume_m3();
+  if (!(count <= max_deck_steps))  // before lround, which has no answer past LONG_MAX
+    throw InputError(format("particles.fill_level = %.4g: %.3g particles, more than a deck takes",
+                            *s.fill_level, count));
+  return std::max(1L, std::lround(count));
 }
 
 // Where LIGGGHTS 3.8's models (src/normal_model_hertz.h, tangential_model_history.h,
@@ -262,6 +266,7 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   const double drum_r = 0.5 * s.drum_diameter_m, length = s.drum_length_m;
   const double d_min = s.particle_size.min_m(), d_max = s.particle_size.max_m();
   const double margin = 2.0 * d_max;  // the box only has to hold the mesh and its particles
+  const std::string step_source = format("time_step = %.4g s", dt);
 
   std::string deck;
   note(deck, "LIGGGHTS 3.x input deck written by `scaleup export liggghts " + o.scene_name + "`.");
@@ -276,6 +281,10 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   note(deck,
        "- Filling: random insert/pack here, a jittered lattice in scaleup: the packings differ.");
   note(deck, "  The bed settles the whole settle time here; scaleup stops once it is at rest.");
+  const std::vector<std::string> omitted = deck_omissions(s, o);
+  note(deck, omitted.empty() ? "Every part of the scene is carried by this deck."
+                             : "Not carried by this deck, or only approximated:");
+  for (const std::string& item : omitted) note(deck, "- " + item);
   deck += "\n";
 
   add(deck, "atom_style granular");
@@ -320,11 +329,15 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   add(deck, "fix integr all nve/sphere", "velocity Verlet, as scaleup");
   add(deck, "compute rke all erotate/sphere");
   add(deck, "thermo_style custom step atoms ke c_rke");
-  add(deck, format("thermo %ld", std::max(1L, std::lround(0.05 / dt))), "every 0.05 s simulated");
+  add(deck, format("thermo %ld", std::max(1L, deck_steps(0.05 / dt, step_source))),
+      "every 0.05 s simulated");
   add(deck, "thermo_modify norm no");
   deck += "\n";
 
-  const long settle_steps = static_cast<long>(settle_s / dt);  // as Simulation::settle's limit
+  const std::string settle_source =
+      o.settle_given.empty() ? format("run.settle = %.4g s", settle_s) : o.settle_given;
+  // Truncated, as Simulation::settle's limit.
+  const long settle_steps = deck_steps(std::floor(settle_s / dt), settle_source);
   add(deck, format("run %ld", settle_steps),
       format("settle %.4g s with the drum at rest (%s)", settle_s,
              o.settle_s ? "--settle" : "run.settle"));
@@ -340,7 +353,7 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
              period_s),
       format("speed %.6g rad/s, counter-clockwise seen from +z", s.speed_rad_per_s));
   if (o.bench_steps > 0) {
-    add(deck, format("run %ld", std::lround(0.3 / dt)),
+    add(deck, format("run %ld", deck_steps(0.3 / dt, step_source)),
         "0.3 s to start the bed rolling, as bench/bench_slice.cpp");
     note(deck,
          "Timed: read 'Loop time of X on P procs for N steps with M atoms' of the next two runs.");
@@ -348,10 +361,15 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
     add(deck, format("run %ld", o.bench_steps), "--bench-steps, again: best of two");
     return deck;
   }
-  const long rotation_steps = std::lround(revolutions * period_s / dt);
-  const long last_steps = std::min(rotation_steps, std::lround(period_s / dt));
+  const std::string speed_source = format("speed = %.4g rpm", s.speed_rad_per_s * 30.0 / pi);
+  const long rotation_steps = deck_steps(
+      revolutions * period_s / dt,
+      o.revolutions_given.empty() ? format("run.revolutions = %.4g", revolutions)
+                                  : o.revolutions_given);
+  const long last_steps = std::min(rotation_steps, deck_steps(period_s / dt, speed_source));
   const double dump_s = o.dump_every_s > 0.0 ? o.dump_every_s : 0.05 * period_s;
-  const long dump_every = std::max(1L, std::lround(dump_s / dt));
+  const long dump_every = std::max(
+      1L, deck_steps(dump_s / dt, o.dump_every_given.empty() ? speed_source : o.dump_every_given));
   if (rotation_steps > last_steps)
     add(deck, format("run %ld", rotation_steps - last_steps),
         format("run.revolutions %.4g: all but the last revolution", revolutions));

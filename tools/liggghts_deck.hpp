@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "scaleup/dem.hpp"
 
@@ -24,6 +25,9 @@ struct DeckOptions {
   long bench_steps = 0;               // > 0: after 0.3 s of rotation, time this many steps twice
   RollingTransfer rolling = RollingTransfer::torque;
   std::string scene_name;  // shown in the deck's header
+  // Where settle_s, revolutions and dump_every_s came from, as typed ("--revolutions = 1e300"),
+  // for the message when one asks for more steps than a deck may run; empty: the scene's key.
+  std::string settle_given, revolutions_given, dump_every_given;
 };
 
 // The drum wall as a closed ASCII STL surface: the cylinder (and, between end walls, the two end
@@ -43,7 +47,18 @@ int drum_segments(const dem::Scene& scene);
 DrumMesh drum_mesh(const dem::Scene& scene);
 
 // in.drum; reads drum.stl from the directory it is run in. Throws InputError for an option that
-// does not fit the scene.
+// does not fit the scene. Its header lists deck_omissions().
 std::string liggghts_deck(const dem::Scene& scene, const DrumMesh& mesh, const DeckOptions& o);
+
+// Each part of the scene the deck does not carry, or carries only approximately, one sentence
+// each starting with the scene key ("spray (...): not carried, ..."); empty when it carries all
+// (liggghts_deck_notes.cpp).
+std::vector<std::string> deck_omissions(const dem::Scene& scene, const DeckOptions& o);
+
+// A step count for a deck command, refused above max_deck_steps (InputError "SOURCE: N steps,
+// more than the 1e+12 a deck may run") before it is narrowed to an integer: 1e300 revolutions
+// once wrote "run -9223372036854775808".
+inline constexpr double max_deck_steps = 1e12;
+long deck_steps(double steps, const std::string& source);
 
 }  // namespace scaleup::cli

@@ -141,7 +141,13 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
 
   const double particle_mass =
       drum.material.particle_density_kg_per_m3 * std::numbers::pi * d * d * d / 6.0;
-  const long count = std::lround(s.mass_kg / particle_mass);
+  const double count_wanted = std::round(s.mass_kg / particle_mass);
+  if (!(count_wanted <= static_cast<double>(dem::max_particles)))
+    throw InputError("load.mass: " + num(s.mass_kg) + " kg in the " + (slice ? "slice" : "drum") +
+                     " is " + num(count_wanted) + " particles of " + num(d) +
+                     " m; a scene holds at most " + num(static_cast<double>(dem::max_particles)) +
+                     " (coarse-grain with --particle-diameter or --diameter-ratio)");
+  const long count = static_cast<long>(count_wanted);
   if (count < 20)
     throw InputError("--particle-diameter: d = " + num(d) + " m leaves " +
                      std::to_string(count) + " particles in the " +
@@ -192,6 +198,12 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
                       " % of the dry mass with water)");
   }
   sc.liquid = liquid;
+  try {
+    dem::run_size(sc);
+  } catch (const InputError& e) {
+    throw InputError(std::string("the ") + (slice ? "slice" : "drum") + " simulated for D = " +
+                     num(D) + " m: " + e.what());
+  }
 
   json& j = b.description;
   j["geometry"] = slice ? "slice" : "full";

@@ -23,12 +23,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::string trimmed(std::string_view s) {
-  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
-  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
-  return std::string(s);
-}
-
 std::string num(double x) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.4g", x);
@@ -72,28 +66,26 @@ double Interval::seconds(double speed_rad_per_s, std::string_view option) const 
 Interval parse_interval(std::string_view option, const std::string& text) {
   const std::string name(option);
   const std::string shown = show_value(nlohmann::json(text));
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  const double number = std::strtod(begin, &end);
-  if (end == begin) throw InputError(name + " = " + shown + ": no number in it (e.g. \"0.5 rev\")");
-  if (!std::isfinite(number)) throw InputError(name + " = " + shown + ": not a finite number");
-  const std::string unit = trimmed(end);
+  const std::optional<NumberAndUnit> parts = split_number_and_unit(text);
+  if (!parts)
+    throw InputError(name + " = " + shown +
+                     ": no finite decimal number at its start (e.g. \"0.5 rev\")");
+  const double number = parts->number;
+  const std::string& unit = parts->unit;
   if (unit.empty())
     throw InputError(name + " = " + shown + ": no unit; give revolutions (\"0.5 rev\") or a " +
                      "time (\"0.1 s\", \"20 ms\")");
   Interval interval;
   if (unit == "rev" || unit == "revs" || unit == "revolution" || unit == "revolutions") {
     interval.unit = Interval::Unit::revolutions;
-    interval.value = number;
-  } else {
+    interval.value = parse_quantity(nlohmann::json(number), Dimension::dimensionless, name);
+  } else if (unit_dimension(unit) == Dimension::time) {
     interval.unit = Interval::Unit::seconds;
-    try {
-      interval.value = parse_quantity(nlohmann::json(text), Dimension::time, name);
-    } catch (const InputError&) {
-      throw InputError(name + " = " + shown + ": unknown unit \"" + unit + "\"; expected rev " +
-                       "(revolutions) or a time (" + std::string(accepted_units(Dimension::time)) +
-                       ")");
-    }
+    interval.value = parse_quantity(nlohmann::json(text), Dimension::time, name);
+  } else {
+    throw InputError(name + " = " + shown + ": unknown unit \"" + input_excerpt(unit) +
+                     "\"; expected rev (revolutions) or a time (" +
+                     std::string(accepted_units(Dimension::time)) + ")");
   }
   if (!std::isfinite(interval.value) || !(interval.value > 0.0))
     throw InputError(name + " = " + shown + ": must be a finite interval greater than zero");

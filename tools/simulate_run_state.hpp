@@ -22,14 +22,12 @@ struct LoopState {
   RunResult result;  // rows, liquid series and snapshots so far; summary empty until the end
 };
 
-// observe() leaves the surface quantities at exactly zero when too few surface columns exist,
-// and the fill level at zero also when the bed is too shallow to measure its packing; a fitted
-// line is never exactly level and straight at once. (A NaN counts as found, so that the
-// finiteness checks stop it.)
-inline bool surface_found(const dem::Observables& o) {
-  return o.angle_of_repose_deg != 0.0 || o.surface_bend_deg != 0.0;
-}
-inline bool fill_found(const dem::Observables& o) { return !(o.fill_level <= 0.0); }
+// Whether observe() fitted a free surface (angle and bend meaningful) and measured the fill
+// level: its own flags, which a checkpoint carries, never a guess from zeros (a restored sample
+// once lost them and a resumed run judged another regime). A NaN in a fitted angle counts as
+// found, and finish_run checks every sample's values, so that no NaN is ever written.
+inline bool surface_found(const dem::Observables& o) { return o.surface_fitted; }
+inline bool fill_found(const dem::Observables& o) { return o.fill_measured; }
 
 inline std::string short_number(double x) {
   char buffer[64];
@@ -45,6 +43,10 @@ RunResult finish_run(const dem::Scene& scene, const RunOptions& options, dem::Si
 // stop between the two leaves the previous pair intact (simulate_run_checkpoint.cpp).
 void save_run_state(const std::string& prefix, const dem::Simulation& sim, const LoopState& state);
 bool run_state_exists(const std::string& prefix);
+// What can be checked without the scene: the state's format and checksum and the .sim header and
+// checksum. InputError naming the file, so that `verify --resume` refuses a damaged folder before
+// it starts (load_run_state checks all of it again, and the scene).
+void check_run_state(const std::string& prefix);
 dem::Simulation load_run_state(const std::string& prefix, const dem::Scene& scene,
                                LoopState& state);
 

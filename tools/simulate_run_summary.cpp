@@ -93,6 +93,7 @@ RunResult finish_run(const dem::Scene& scene, const RunOptions& options, dem::Si
                         (2.0 * scene.gravity_m_per_s2);
 
   std::vector<std::string>& warnings = result.warnings;
+  warnings.insert(warnings.end(), scene.warnings.begin(), scene.warnings.end());
   if (!settled)
     warnings.push_back(
         "the bed did not settle within run.settle = " + num(scene.settle_max_s) +

@@ -2,8 +2,7 @@
 // (recomputed here from the scene by the formulas, not taken from lib/dem), the drum mesh is a
 // well-formed STL within 1 % of a particle radius of the cylinder, bad input exits 2 naming the
 // key. LIGGGHTS itself is not needed (bench/liggghts_compare.sh runs it).
-#include <sys/wait.h>
-#include <unistd.h>
+#include "cli/cli_run.hpp"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -22,46 +21,9 @@ namespace scaleup_export_cli {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
+using namespace scaleup::testing::cli;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-fs::path scratch_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("scaleup_export_cli_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-Run run_scaleup(const std::vector<std::string>& args) {
-  static int counter = 0;
-  const std::string stem = (scratch_dir() / ("run" + std::to_string(++counter))).string();
-  std::string command = quoted(SCALEUP_EXE);
-  for (const std::string& a : args) {
-    command += ' ';
-    command += quoted(a);
-  }
-  command += " >" + quoted(stem + ".out") + " 2>" + quoted(stem + ".err");
-  const int status = std::system(command.c_str());
-  return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(stem + ".out"),
-             slurp(stem + ".err")};
-}
+fs::path scratch_dir() { return scaleup::testing::cli::scratch_dir("export_cli"); }
 
 const std::string slice = std::string(SCALEUP_DATA_DIR) + "/scenes/table3_small_slice.json";
 

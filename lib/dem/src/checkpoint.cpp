@@ -1,42 +1,59 @@
 // Checkpoints: the whole state of a run, so that a resumed run continues bit for bit (issue #5).
 // A binary dump of every array the step reads, including the neighbour list and its history:
 // rebuilding the list on resume would move the rebuilds (and with them the periodic wrap of z)
-// and change the rounding of every later step.
+// and change the rounding of every later step. The file is the header of checkpoint_header.cpp
+// (format, size, checksum) and this payload; what cannot be trusted is refused with InputError
+// before it is used (issue 15): a damaged file, another scene's, or arrays that disagree.
 #include "simulation_impl.hpp"
+
+#include "scaleup/scaling.hpp"
 
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 namespace scaleup::dem {
 namespace {
 
-constexpr char magic[] = "scaleup-checkpoint-6";
-
 struct Writer {
-  std::ostream& out;
-  template <class T> void value(const T& v) { out.write(reinterpret_cast<const char*>(&v), sizeof(T)); }
+  std::string& out;
+  template <class T> void value(const T& v) {
+    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
   template <class T> void vector(const std::vector<T>& v) {
     value(static_cast<std::uint64_t>(v.size()));
-    out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(sizeof(T) * v.size()));
+    out.append(reinterpret_cast<const char*>(v.data()), sizeof(T) * v.size());
   }
 };
 
+// Reads from the checksummed payload; every size is checked against what is left of it before
+// anything is allocated, so that no count read from the file can run past it or exhaust memory.
 struct Reader {
-  std::istream& in;
-  template <class T> void value(T& v) {
-    if (!in.read(reinterpret_cast<char*>(&v), sizeof(T))) throw std::runtime_error("truncated");
+  std::string_view in;
+  std::size_t at = 0;
+  void take(void* to, std::size_t bytes, const char* what) {
+    if (bytes > in.size() - at)
+      throw InputError("damaged: " + std::string(what) + " of " + std::to_string(bytes) +
+                       " bytes at byte " + std::to_string(at) + " runs past the payload's end (" +
+                       std::to_string(in.size()) + " bytes)");
+    if (bytes > 0) std::memcpy(to, in.data() + at, bytes);
+    at += bytes;
   }
+  template <class T> void value(T& v) { take(&v, sizeof(T), "a value"); }
   template <class T> void vector(std::vector<T>& v) {
     std::uint64_t n = 0;
     value(n);
-    if (n > (1ULL << 34)) throw std::runtime_error("corrupt size");
+    if (n > (in.size() - at) / sizeof(T))
+      throw InputError("damaged: an array of " + std::to_string(n) + " entries at byte " +
+                       std::to_string(at) + " runs past the payload's end (" +
+                       std::to_string(in.size()) + " bytes)");
     v.resize(n);
-    if (!in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(sizeof(T) * n)))
-      throw std::runtime_error("truncated");
+    take(v.data(), sizeof(T) * n, "an array");
   }
 };
 
@@ -69,6 +86,141 @@ void replay_fields(IO& io, R& r) {
   io.value(r.cursor); io.value(r.hit_cursor); io.value(r.frame); io.vector(r.open);
 }
 
+// The rest of the physics a resumed run would otherwise mix: materials, rolling model, gravity,
+// spray and liquid settings, as one checksum (a difference there is named only as a group).
+std::uint64_t physics_checksum(const Scene& c) {
+  std::string bytes;
+  Writer w{bytes};
+  for (const Material* m : {&c.particle, &c.wall})
+    for (double x : {m->density_kg_per_m3, m->shear_modulus_pa, m->poisson_ratio, m->restitution,
+                     m->static_friction, m->rolling_friction})
+      w.value(x);
+  w.value(c.rolling_model);
+  w.value(c.gravity_m_per_s2);
+  if (c.spray) {
+    const SprayModel& sp = *c.spray;
+    for (double x : {sp.flow_rate_m3_per_s, sp.liquid_density_kg_per_m3, sp.droplet_diameter_m,
+                     sp.start_delay_s, sp.volume_m3.value_or(-1.0)})
+      w.value(x);
+    for (const Nozzle& n : sp.nozzles)
+      for (double x : {n.axial_position_m, n.lateral_position_m, n.wetted_spot_diameter_m})
+        w.value(x);
+  }
+  if (c.liquid) {
+    w.value(c.liquid->pore_volume_m3_per_kg);
+    w.value(c.liquid->transfer_coefficient);
+    w.value(c.liquid->transfer);
+    w.value(c.liquid->mass_follows_liquid);
+  }
+  return fnv1a64(bytes);
+}
+
+// What a checkpoint must share with the scene it is loaded into; the first difference is named.
+struct SceneSignature {
+  double time_step_s, drum_diameter_m, drum_length_m, speed_rad_per_s;
+  std::uint64_t seed;
+  std::uint8_t periodic, spray, liquid, replay;
+  std::uint64_t physics;
+
+  static SceneSignature of(const Simulation::Impl& s) {
+    const Scene& c = s.scene;
+    return {s.dt, c.drum_diameter_m, c.drum_length_m, c.speed_rad_per_s, c.seed,
+            c.axial_boundary == AxialBoundary::periodic, c.spray.has_value(),
+            c.liquid.has_value(), c.replay.has_value(), physics_checksum(c)};
+  }
+  template <class IO> void io(IO& f) {
+    f.value(time_step_s); f.value(drum_diameter_m); f.value(drum_length_m);
+    f.value(speed_rad_per_s); f.value(seed); f.value(periodic); f.value(spray); f.value(liquid);
+    f.value(replay); f.value(physics);
+  }
+};
+
+std::string show(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
+void require_same_scene(const SceneSignature& file, const SceneSignature& here) {
+  const auto differs = [](const char* what, const std::string& f, const std::string& h) {
+    throw InputError(std::string("written for another scene (") + what + " " + f +
+                     " in the checkpoint, " + h + " in this scene)");
+  };
+  const auto flag = [](std::uint8_t b) { return std::string(b ? "yes" : "no"); };
+  if (file.time_step_s != here.time_step_s)
+    differs("time step", show(file.time_step_s) + " s", show(here.time_step_s) + " s");
+  if (file.drum_diameter_m != here.drum_diameter_m)
+    differs("drum diameter", show(file.drum_diameter_m) + " m", show(here.drum_diameter_m) + " m");
+  if (file.drum_length_m != here.drum_length_m)
+    differs("drum length", show(file.drum_length_m) + " m", show(here.drum_length_m) + " m");
+  if (file.speed_rad_per_s != here.speed_rad_per_s)
+    differs("speed", show(file.speed_rad_per_s) + " rad/s", show(here.speed_rad_per_s) + " rad/s");
+  if (file.seed != here.seed)
+    differs("seed", std::to_string(file.seed), std::to_string(here.seed));
+  if (file.periodic != here.periodic)
+    differs("periodic ends", flag(file.periodic), flag(here.periodic));
+  if (file.spray != here.spray) differs("spray", flag(file.spray), flag(here.spray));
+  if (file.liquid != here.liquid) differs("liquid", flag(file.liquid), flag(here.liquid));
+  if (file.replay != here.replay) differs("replay", flag(file.replay), flag(here.replay));
+  if (file.physics != here.physics)
+    throw InputError("written for another scene (its materials, rolling model, gravity, spray or "
+                     "liquid settings differ from this scene's)");
+}
+
+// The arrays a step indexes by particle or by pair agree in length, and every stored index is in
+// range: a step never reads past an array, whatever the file held.
+void require_consistent(const Simulation::Impl& s) {
+  const Particles& p = s.p;
+  const std::size_t n = p.size();
+  const auto need = [](bool ok, const char* what) {
+    if (!ok)
+      throw InputError(std::string("damaged: ") + what + " disagree with the particle count");
+  };
+  for (std::size_t size : {p.v.size(), p.v_end.size(), p.w.size(), p.f.size(), p.torque.size(),
+                           p.rolling.size(), p.radius.size(), p.mass.size(), p.inv_mass.size(),
+                           p.inv_inertia.size(), p.id.size(), s.wall_shear.size()})
+    need(size == n, "the particle arrays");
+  for (std::size_t size : {s.end_shear.size(), s.liquid.size(), s.dry_mass.size(),
+                           s.capacity.size()})
+    need(size == 0 || size == n, "the per-particle arrays");
+  const NeighbourList& nl = s.neighbours;
+  const std::size_t pairs = nl.partner.size();
+  for (std::size_t size : {nl.row.size(), nl.image.size(), nl.shear.size(), nl.touching.size(),
+                           nl.partner_force.size(), nl.partner_torque.size(),
+                           nl.partner_rolling.size(), nl.in_pair.size()})
+    need(size == pairs, "the neighbour list's pair arrays");
+  const auto rows_ok = [&](const std::vector<int>& start) {
+    if (start.empty()) return pairs == 0;
+    if (start.size() != n + 1 || start.front() != 0 ||
+        static_cast<std::size_t>(start.back()) != pairs)
+      return false;
+    for (std::size_t i = 0; i < n; ++i)
+      if (start[i] > start[i + 1]) return false;
+    return true;
+  };
+  need(rows_ok(nl.row_start) && rows_ok(nl.in_start), "the neighbour list's rows");
+  for (std::size_t k = 0; k < pairs; ++k) {
+    need(nl.row[k] >= 0 && static_cast<std::size_t>(nl.row[k]) < n &&
+             nl.partner[k] >= 0 && static_cast<std::size_t>(nl.partner[k]) < n &&
+             nl.in_pair[k] >= 0 && static_cast<std::size_t>(nl.in_pair[k]) < pairs,
+         "the neighbour list's indices");
+  }
+}
+
+std::string read_whole_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw InputError(path + ": cannot open the checkpoint (no such file)");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path + ": not a regular file, so not a checkpoint");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the checkpoint (permission denied?)");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return std::move(bytes).str();
+}
+
 }  // namespace
 
 template <class IO>
@@ -82,10 +234,9 @@ void NeighbourList::state(IO& io) {
 
 void Simulation::save_checkpoint(const std::string& path) const {
   Impl& s = *impl_;
-  std::ostringstream buffer(std::ios::binary);
-  Writer w{buffer};
-  buffer.write(magic, sizeof(magic));
-  w.value(s.dt);
+  std::string payload;
+  Writer w{payload};
+  SceneSignature::of(s).io(w);
   fields(w, s.p, s.neighbours, s);
   if (s.replay) replay_fields(w, *s.replay);
   const bool has_end = s.spray_end.has_value();
@@ -95,15 +246,17 @@ void Simulation::save_checkpoint(const std::string& path) const {
   rng << s.spray_rng;
   const std::string text = rng.str();
   w.value(static_cast<std::uint64_t>(text.size()));
-  buffer.write(text.data(), static_cast<std::streamsize>(text.size()));
+  payload += text;
 
+  const std::string header = checkpoint_header_bytes(payload);
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    const std::string bytes = buffer.str();
-    if (!out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())) || !out.flush()) {
+    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    if (!out.flush()) {
       std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": cannot write the checkpoint");
+      throw std::runtime_error(path + ": cannot write the checkpoint (disk full?)");
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
@@ -115,16 +268,13 @@ void Simulation::save_checkpoint(const std::string& path) const {
 Simulation Simulation::load_checkpoint(const Scene& scene, const std::string& path) {
   Simulation sim(scene, std::vector<ParticleState>{});
   Impl& s = *sim.impl_;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the checkpoint");
+  const std::string bytes = read_whole_file(path);
+  const CheckpointHeader header = read_checkpoint_header(bytes, path);
   try {
-    Reader r{in};
-    char head[sizeof(magic)] = {};
-    in.read(head, sizeof(magic));
-    if (std::memcmp(head, magic, sizeof(magic)) != 0) throw std::runtime_error("not a scaleup checkpoint");
-    double dt = 0.0;
-    r.value(dt);
-    if (dt != s.dt) throw std::runtime_error("written for another scene (time step differs)");
+    Reader r{std::string_view(bytes).substr(header.header_size)};
+    SceneSignature saved{};
+    saved.io(r);
+    require_same_scene(saved, SceneSignature::of(s));
     fields(r, s.p, s.neighbours, s);
     if (s.replay) {
       Replay& rp = *s.replay;
@@ -140,12 +290,17 @@ Simulation Simulation::load_checkpoint(const Scene& scene, const std::string& pa
     if (has_end) s.spray_end = end;
     std::uint64_t length = 0;
     r.value(length);
-    std::string text(length, '\0');
-    if (!in.read(text.data(), static_cast<std::streamsize>(length))) throw std::runtime_error("truncated");
+    std::string text(r.in.size() - r.at < length ? 0 : length, '\0');
+    r.take(text.data(), length, "the spray's random state");
+    if (r.at != r.in.size())
+      throw InputError("damaged: " + std::to_string(r.in.size() - r.at) +
+                       " bytes after the last field");
     std::istringstream rng(text);
     rng >> s.spray_rng;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    if (!rng) throw InputError("damaged: the spray's random state is unreadable");
+    require_consistent(s);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
   }
   return sim;
 }

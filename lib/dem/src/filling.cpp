@@ -9,15 +9,6 @@
 
 namespace scaleup::dem {
 
-long particle_count_for(const Scene& scene) {
-  if (scene.particle_count) return *scene.particle_count;
-  // Fill level is the bed's share of the drum volume; the bed holds solids at packing_fraction.
-  const double drum_volume = M_PI * 0.25 * scene.drum_diameter_m * scene.drum_diameter_m *
-                             scene.drum_length_m;
-  return std::max(1L, std::lround(*scene.fill_level * drum_volume * scene.packing_fraction /
-                                  scene.particle_size.mean_volume_m3()));
-}
-
 namespace {
 std::vector<double> draw_diameters(const Scene& scene, long count, std::mt19937_64& rng) {
   const SizeDistribution& s = scene.particle_size;

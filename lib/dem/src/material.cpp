@@ -1,4 +1,5 @@
 // Effective contact properties and the time scales that bound the time step.
+#include "contact_law.hpp"
 #include "scaleup/dem.hpp"
 #include "scaleup/scaling.hpp"
 
@@ -39,14 +40,24 @@ double hertz_contact_time_s(double reduced_mass_kg, double reduced_radius_m,
 }
 
 double max_rayleigh_fraction_for(double restitution) {
-  // Damping ratio of the contact law's normal damping (contact_law.hpp): sqrt(5/6) |beta|.
-  const auto g = [](double e) {
+  return max_rayleigh_fraction_for(restitution, NormalModel::hertz_edem);
+}
+
+double max_rayleigh_fraction_for(double restitution, NormalModel model) {
+  // The damping ratio of the law's normal damping (contact_law.hpp): damping sqrt(S_n m*) against
+  // the critical 2 sqrt(S_n m*), so z = damping / 2; for EDEM's form sqrt(5/6) |beta|, written
+  // out as before so that its bounds stay the same to the bit. The limits were measured with
+  // that form (README, Stability); the bound follows z whichever model sets it.
+  const auto edem_ratio = [](double e) {
     const double l = std::log(std::min(e, 1.0));
-    const double z = std::sqrt(5.0 / 6.0) * std::abs(l) / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
-    return std::sqrt(1.0 + z * z) - z;
+    return std::sqrt(5.0 / 6.0) * std::abs(l) / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
   };
-  if (!(restitution < 0.5)) return max_rayleigh_fraction;
-  return max_rayleigh_fraction * std::pow(g(restitution) / g(0.5), 2.0);
+  const auto g = [](double z) { return std::sqrt(1.0 + z * z) - z; };
+  const double z_half = edem_ratio(0.5);
+  const double z = model == NormalModel::hertz_edem ? edem_ratio(restitution)
+                                                    : 0.5 * normal_damping(restitution, model);
+  if (!(z > z_half)) return max_rayleigh_fraction;
+  return max_rayleigh_fraction * std::pow(g(z) / g(z_half), 2.0);
 }
 
 TimeStepPlan plan_time_step(const Scene& scene) {
@@ -57,13 +68,13 @@ TimeStepPlan plan_time_step(const Scene& scene) {
                                        : scene.rayleigh_fraction * plan.rayleigh_time_s;
   plan.rayleigh_fraction = plan.time_step_s / plan.rayleigh_time_s;
   const double restitution = std::min(scene.particle.restitution, scene.wall.restitution);
-  const double bound = max_rayleigh_fraction_for(restitution);
+  const double bound = max_rayleigh_fraction_for(restitution, scene.normal_model);
   if (scene.enforce_time_step_bound && plan.rayleigh_fraction > bound) {
     std::ostringstream msg;
     msg << (scene.time_step_s ? "time_step.seconds = " : "time_step.rayleigh_fraction: step = ") << plan.time_step_s << " s is " << plan.rayleigh_fraction
         << " x the Rayleigh time " << plan.rayleigh_time_s << " s; the stable bound is "
         << bound << " x";
-    if (restitution < 0.5) msg << " at restitution " << restitution << " (strong damping lowers it)";
+    if (bound < max_rayleigh_fraction) msg << " at restitution " << restitution << " (strong damping lowers it)";
     msg << " (measured: see README, Stability)";
     throw InputError(msg.str());
   }

@@ -97,10 +97,12 @@ template <bool Friction, Roll Rolling, bool Periodic, bool Alike>
 PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, NeighbourList& nl, double length,
                              double dt, int lo, int hi, ContactList& contacts) {
   constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
-  // sqrt(S_t m*) = sqrt(4 G*/E*) sqrt(S_n m*): S_t / S_n = 8 G* / 2 E* at one root (Eqs. 6, 10).
-  const double shear_damping_ratio = std::sqrt(4.0 * c.shear_modulus / c.modulus);
+  // sqrt(S_t m*) = sqrt(4 G*/E*) sqrt(S_n m*): S_t / S_n = 8 G* / 2 E* at one root (Eqs. 6, 10);
+  // times the tangential damping constant over the normal one (1 for hertz_edem, exactly).
+  const double shear_damping_ratio =
+      std::sqrt(4.0 * c.shear_modulus / c.modulus) * (c.damping > 0.0 ? c.tangential_damping / c.damping : 1.0);
   const double modulus = c.modulus, shear_modulus = c.shear_modulus, damping = c.damping;
-  const double friction = c.friction, rolling = c.rolling;
+  const double friction = c.friction, rolling = c.rolling, normal_floor = c.normal_floor;
   const double* x = flat(p.x);
   const double* v = flat(p.v);
   const double* v_end = flat(p.v_end);
@@ -208,11 +210,11 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     const V3 wi = load(w, i), wj = load(w, j);
     const V3 v_rel = load(v, i) - load(v, j) - cross(a_i * wi + a_j * wj, nrm);
     const double v_n_end = dot(load(v_end, i) - load(v_end, j), nrm);
-    // Normal: Hertz spring and damping (contact_law.hpp).
+    // Normal: Hertz spring and damping, clamped at the model's floor (contact_law.hpp).
     const double root = std::sqrt(r_red * overlap);
     const double s_n = 2.0 * modulus * root;
     const double damping_n = damping * std::sqrt(s_n * m_red);
-    const double f_n = (2.0 / 3.0) * s_n * overlap - damping_n * v_n_end;
+    const double f_n = std::max((2.0 / 3.0) * s_n * overlap - damping_n * v_n_end, normal_floor);
     V3 f = f_n * nrm;
     V3 t_i{0.0, 0.0, 0.0}, t_j{0.0, 0.0, 0.0};
     if constexpr (Friction) {

@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <cstdlib>
+#include <cstdio>
+#include <limits>
 #include <numeric>
 
 namespace scaleup::dem {
@@ -128,7 +129,7 @@ ReplaySettings read_replay(const InputObject& in) {
   r.record_revolutions = in.optional_number("record_revolutions").value_or(r.record_revolutions);
   if (!(r.record_revolutions >= 0.1)) in.fail("record_revolutions", "must be at least 0.1");
   r.frames_per_revolution = static_cast<int>(
-      in.optional_integer("frames_per_revolution", 1).value_or(r.frames_per_revolution));
+      in.optional_integer("frames_per_revolution", 1, 10000).value_or(r.frames_per_revolution));
   r.steady_energy_tolerance =
       in.optional_number("steady_energy_tolerance").value_or(r.steady_energy_tolerance);
   r.steady_angle_tolerance_deg =
@@ -158,15 +159,16 @@ Sampling read_sampling(const InputObject& in) {
   Sampling sm;
   if (in.has("every")) {
     const nlohmann::json& every = in.raw("every");
-    const std::string text = every.is_string() ? every.get<std::string>() : "";
-    if (text.size() > 3 && text.substr(text.size() - 3) == "rev") {
-      char* end = nullptr;
-      const double rev = std::strtod(text.c_str(), &end);
-      if (!(rev > 0.0) || !std::isfinite(rev)) in.fail("every", "expected e.g. \"0.5 rev\" or \"5 min\"");
-      sm.every_revolutions = rev;
+    const std::string key = in.path_of("every");
+    const std::optional<NumberAndUnit> rev =
+        every.is_string() ? split_number_and_unit(every.get_ref<const std::string&>()) : std::nullopt;
+    if (rev && (rev->unit == "rev" || rev->unit == "revolutions")) {
+      const double n = parse_quantity(nlohmann::json(rev->number), Dimension::dimensionless, key);
+      if (!(n > 0.0)) in.fail("every", "must be greater than zero");
+      sm.every_revolutions = n;
     } else {
-      sm.every_s = parse_quantity(every, Dimension::time, in.path_of("every"));
-      if (!(*sm.every_s > 0.0)) in.fail("every", "must be greater than zero");
+      sm.every_s = parse_quantity(every, Dimension::time, key);
+      if (!(*sm.every_s > 0.0)) in.fail("every", "must be greater than zero (e.g. \"0.5 rev\" or \"5 min\")");
     }
   }
   if (auto ex = in.optional_object("experiment")) {
@@ -180,12 +182,28 @@ Sampling read_sampling(const InputObject& in) {
         sm.axial_fractions.push_back(v.get<double>());
       }
     }
-    if (auto k = ex->optional_integer("particles_per_sample", 2)) sm.particles_per_sample = static_cast<int>(*k);
+    if (auto k = ex->optional_integer("particles_per_sample", 2, 100000)) sm.particles_per_sample = static_cast<int>(*k);
     ex->reject_unknown();
   }
-  if (auto b = in.optional_integer("axial_bins", 2)) sm.axial_bins = static_cast<int>(*b);
+  if (auto b = in.optional_integer("axial_bins", 2, 10000)) sm.axial_bins = static_cast<int>(*b);
   in.reject_unknown();
   return sm;
+}
+
+// Liquid beyond what the pores hold is runnable (it stays on supersaturated particles and keeps
+// moving) but rarely meant: more than 5 % over the pore volume is said.
+void warn_about_spray(Scene& s, const RunSize& size) {
+  if (!s.spray || !s.spray->volume_m3) return;
+  const double bed_mass_kg = static_cast<double>(size.particles) *
+                             s.particle_size.mean_volume_m3() * s.particle.density_kg_per_m3;
+  const double pores_m3 = s.liquid->pore_volume_m3_per_kg * bed_mass_kg;
+  const double ratio = *s.spray->volume_m3 / pores_m3;
+  if (!(ratio > 1.05)) return;
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%.3g", ratio);
+  s.warnings.push_back(std::string("spray.volume: ") + shown +
+                       " times the bed's pore volume; the excess stays on supersaturated "
+                       "particles (dry impregnation sprays 1.0)");
 }
 
 }  // namespace
@@ -209,7 +227,7 @@ Scene read_scene(const nlohmann::json& scene_json) {
 
   const InputObject particles = in.object("particles");
   s.particle_size = read_size(particles);
-  s.particle_count = particles.optional_integer("count", 1);
+  s.particle_count = particles.optional_integer("count", 1, max_particles);
   s.fill_level = particles.optional_number("fill_level");
   if (s.particle_count.has_value() == s.fill_level.has_value())
     particles.fail(s.particle_count ? "count" : "fill_level", "give exactly one of count and fill_level");
@@ -227,6 +245,10 @@ Scene read_scene(const nlohmann::json& scene_json) {
   if (rolling == "epsd_type_a") s.rolling_model = RollingModel::epsd_type_a;
   else if (rolling == "cdt") s.rolling_model = RollingModel::cdt;
   else in.fail("rolling_model", "expected \"epsd_type_a\" or \"cdt\"");
+  const std::string normal = in.optional_text("normal_model").value_or("hertz_edem");
+  if (normal == "hertz_edem") s.normal_model = NormalModel::hertz_edem;
+  else if (normal == "hertz_no_tension") s.normal_model = NormalModel::hertz_no_tension;
+  else in.fail("normal_model", "expected \"hertz_edem\" or \"hertz_no_tension\"");
 
   if (auto ts = in.optional_object("time_step")) {
     if (auto f = ts->optional_number("rayleigh_fraction")) s.rayleigh_fraction = *f;
@@ -236,9 +258,10 @@ Scene read_scene(const nlohmann::json& scene_json) {
   if (auto run = in.optional_object("run")) {
     s.settle_max_s = run->optional_quantity("settle", Dimension::time, Bound::non_negative).value_or(1.0);
     s.revolutions = run->optional_number("revolutions", Bound::non_negative).value_or(3.0);
+    if (s.revolutions > 1e6) run->fail("revolutions", "must be at most 1e6");
     run->reject_unknown();
   }
-  if (auto seed = in.optional_integer("seed", 0)) s.seed = static_cast<std::uint64_t>(*seed);
+  if (auto seed = in.optional_integer("seed", 0, std::numeric_limits<long>::max())) s.seed = static_cast<std::uint64_t>(*seed);
   if (auto sp = in.optional_object("spray")) s.spray = read_spray(*sp);
   if (auto lq = in.optional_object("liquid")) s.liquid = read_liquid(*lq);
   if (auto sm = in.optional_object("sampling")) s.sampling = read_sampling(*sm);
@@ -269,6 +292,8 @@ Scene read_scene(const nlohmann::json& scene_json) {
   if (s.axial_boundary == AxialBoundary::walls && s.drum_length_m < 2.0 * d_max)
     drum.fail("length", "must be at least two particle diameters");
   plan_time_step(s);  // refuses a step above the stability bound, naming it
+  const RunSize size = run_size(s);  // refuses what the machine cannot hold or finish
+  warn_about_spray(s, size);
   return s;
 }
 

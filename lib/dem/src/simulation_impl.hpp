@@ -123,6 +123,5 @@ FreeSurface fit_free_surface(const Simulation::Impl& s, const std::vector<int>& 
 
 // Lattice placement of the scene's particles (filling.cpp).
 std::vector<ParticleState> fill_drum(const Scene& scene);
-long particle_count_for(const Scene& scene);
 
 }  // namespace scaleup::dem

@@ -69,11 +69,13 @@ DrumSetting read_drum_setting(const nlohmann::json& value, std::string path) {
 
   const InputObject material = in.object("material");
   s.material = read_material(material);
+  if (!(s.material.particle_diameter_m < 0.5 * s.diameter_m))
+    material.fail("particle_diameter", "must be below half the drum diameter (" +
+                                           fmt::length(s.diameter_m) + ")");
 
   const InputObject spray = in.object("spray");
   s.flow_rate_m3_per_s = spray.quantity("flow_rate", Dimension::flow_rate);
-  s.nozzles = static_cast<int>(spray.integer("nozzles", 1));
-  if (s.nozzles > 1000) spray.fail("nozzles", "more than 1000 nozzles is not a drum");
+  s.nozzles = static_cast<int>(spray.integer("nozzles", 1, 1000));
   s.wetted_spot_diameter_m = spray.quantity("wetted_spot_diameter", Dimension::length);
   s.droplet_diameter_m = spray.optional_quantity("droplet_diameter", Dimension::length);
   spray.reject_unknown();

@@ -2,8 +2,7 @@
 #include "scaleup/scaling.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdint>
 
 namespace scaleup {
 
@@ -59,20 +58,35 @@ std::optional<double> InputObject::optional_number(std::string_view key, Bound b
   return optional_quantity(key, Dimension::dimensionless, b);
 }
 
-long InputObject::integer(std::string_view key, long min_value) const {
+long InputObject::integer(std::string_view key, long min_value, long max_value) const {
   const nlohmann::json& v = at(key);
-  if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) ==
-                                                            v.get<double>()))
-    fail(key, "expected a whole number");
-  const double x = v.get<double>();
-  if (x < static_cast<double>(min_value) || x > 1e12)
-    fail(key, "must be a whole number of at least " + std::to_string(min_value));
-  return static_cast<long>(x);
+  const std::string range =
+      "a whole number from " + std::to_string(min_value) + " to " + std::to_string(max_value);
+  // Compared in the type the JSON holds, before any narrowing: 1e12 or 4294967298 must not wrap.
+  bool inside = false;
+  if (v.is_number_unsigned()) {
+    const std::uint64_t x = v.get<std::uint64_t>();
+    inside = max_value >= 0 && x <= static_cast<std::uint64_t>(max_value) &&
+             (min_value <= 0 || x >= static_cast<std::uint64_t>(min_value));
+  } else if (v.is_number_integer()) {
+    const std::int64_t x = v.get<std::int64_t>();
+    inside = x >= min_value && x <= max_value;
+  } else if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (std::floor(x) != x) fail(key, "expected " + range);
+    inside = x >= static_cast<double>(min_value) && x <= static_cast<double>(max_value);
+    if (inside) return static_cast<long>(x);
+  } else {
+    fail(key, "expected " + range);
+  }
+  if (!inside) fail(key, "must be " + range);
+  return v.get<long>();
 }
 
-std::optional<long> InputObject::optional_integer(std::string_view key, long min_value) const {
+std::optional<long> InputObject::optional_integer(std::string_view key, long min_value,
+                                                  long max_value) const {
   if (!has(key)) return std::nullopt;
-  return integer(key, min_value);
+  return integer(key, min_value, max_value);
 }
 
 std::string InputObject::text(std::string_view key) const {
@@ -105,24 +119,8 @@ std::optional<InputObject> InputObject::optional_object(std::string_view key) co
 void InputObject::reject_unknown() const {
   for (auto it = value_->begin(); it != value_->end(); ++it)
     if (!read_.contains(it.key()))
-      throw InputError(path_of(it.key()) + " = " + show_value(it.value()) + ": unknown key");
-}
-
-nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  try {
-    return nlohmann::json::parse(buffer.str());
-  } catch (const nlohmann::json::exception& e) {
-    // parse_error, and out_of_range for a number like 1e999 that overflows a double.
-    // nlohmann's message carries the byte offset; keep it to one line.
-    std::string what = e.what();
-    for (char& c : what)
-      if (c == '\n') c = ' ';
-    throw InputError(path + ": not valid JSON: " + what);
-  }
+      throw InputError(path_of(input_excerpt(it.key())) + " = " + show_value(it.value()) +
+                       ": unknown key");
 }
 
 }  // namespace scaleup

@@ -3,7 +3,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <numbers>
 
 namespace scaleup {
@@ -98,10 +100,81 @@ std::string_view accepted_units(Dimension d) {
   return "";
 }
 
-std::string show_value(const nlohmann::json& value) {
-  std::string s = value.dump();
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
-  return s;
+PhysicalRange physical_range(Dimension d) {
+  // Wide enough for any drum, lab or plant, and its material; narrow enough that every product
+  // of a few of them stays finite in a double. In SI units.
+  switch (d) {
+    case Dimension::dimensionless: return {1e-12, 1e9, ""};
+    case Dimension::length: return {1e-9, 1e3, "m"};
+    case Dimension::time: return {1e-12, 1e9, "s"};
+    case Dimension::mass: return {1e-15, 1e7, "kg"};
+    case Dimension::angular_speed: return {1e-9, 1e5, "rad/s"};
+    case Dimension::flow_rate: return {1e-15, 1e2, "m^3/s"};
+    case Dimension::density: return {1e-3, 1e5, "kg/m^3"};
+    case Dimension::specific_volume: return {1e-9, 10.0, "m^3/kg"};
+    case Dimension::volume: return {1e-18, 1e6, "m^3"};
+    case Dimension::pressure: return {1e-3, 1e13, "Pa"};
+  }
+  return {0.0, 0.0, ""};
+}
+
+namespace {
+
+// A decimal number as people write one: sign, digits, point, exponent. strtod would also take
+// "0x14", "inf", "nan" and leading blanks, none of which is a quantity anyone means.
+std::optional<double> leading_number(std::string_view text, std::size_t& used) {
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t from = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+    return i - from;
+  };
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return std::nullopt;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    std::size_t j = i + 1;
+    if (j < text.size() && (text[j] == '+' || text[j] == '-')) ++j;
+    const std::size_t before = i;
+    i = j;
+    if (digits() == 0) i = before;  // "5 e" is 5 and a unit "e", not a broken exponent
+  }
+  used = i;
+  const std::string number(text.substr(0, i));
+  return std::strtod(number.c_str(), nullptr);
+}
+
+void check_range(std::string_view key, const nlohmann::json& value, Dimension d, double si) {
+  if (!std::isfinite(si)) bad(key, value, "not a finite number");
+  const PhysicalRange r = physical_range(d);
+  const double size = std::fabs(si);
+  if (size != 0.0 && (size < r.smallest || size > r.largest)) {
+    char range[96];
+    std::snprintf(range, sizeof range, "%g to %g%s%s", r.smallest, r.largest,
+                  *r.si_unit ? " " : "", r.si_unit);
+    bad(key, value, "outside the range accepted for a " + std::string(dimension_name(d)) + ", " +
+                        range + " (or 0)");
+  }
+}
+
+}  // namespace
+
+std::optional<Dimension> unit_dimension(std::string_view unit) {
+  for (const Unit& u : units)
+    if (u.name == unit) return u.dimension;
+  return std::nullopt;
+}
+
+std::optional<NumberAndUnit> split_number_and_unit(std::string_view text) {
+  text = trim(text);
+  std::size_t used = 0;
+  const std::optional<double> number = leading_number(text, used);
+  if (!number) return std::nullopt;
+  return NumberAndUnit{*number, std::string(trim(text.substr(used)))};
 }
 
 double parse_quantity(const nlohmann::json& value, Dimension d, std::string_view key) {
@@ -109,20 +182,18 @@ double parse_quantity(const nlohmann::json& value, Dimension d, std::string_view
                              std::string(accepted_units(d)) + ")";
   if (value.is_number()) {
     const double x = value.get<double>();
-    if (!std::isfinite(x)) bad(key, value, "not a finite number");
+    check_range(key, value, d, x);
     return x;
   }
   if (!value.is_string()) bad(key, value, expect);
-  const std::string text = value.get<std::string>();
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  const double number = std::strtod(begin, &end);
-  if (end == begin) bad(key, value, "no number in it; " + expect);
-  if (!std::isfinite(number)) bad(key, value, "not a finite number");
-  const std::string_view unit = trim(std::string_view(end));
+  const std::optional<NumberAndUnit> parts = split_number_and_unit(value.get_ref<const std::string&>());
+  if (!parts) bad(key, value, "no finite decimal number at its start; " + expect);
+  const double number = parts->number;
+  const std::string_view unit = parts->unit;
   if (unit.empty()) {
-    if (d == Dimension::dimensionless) return number;
-    bad(key, value, "no unit; " + expect);
+    if (d != Dimension::dimensionless) bad(key, value, "no unit; " + expect);
+    check_range(key, value, d, number);
+    return number;
   }
   for (const Unit& u : units) {
     if (u.name != unit) continue;
@@ -130,9 +201,10 @@ double parse_quantity(const nlohmann::json& value, Dimension d, std::string_view
       bad(key, value,
           "\"" + std::string(unit) + "\" is a " + std::string(dimension_name(u.dimension)) +
               " unit; " + expect);
+    check_range(key, value, d, number * u.to_si);
     return number * u.to_si;
   }
-  bad(key, value, "unknown unit \"" + std::string(unit) + "\"; " + expect);
+  bad(key, value, "unknown unit \"" + input_excerpt(unit) + "\"; " + expect);
 }
 
 }  // namespace scaleup

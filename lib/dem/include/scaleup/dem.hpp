@@ -14,6 +14,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace scaleup::dem {
@@ -39,6 +40,13 @@ enum class AxialBoundary { periodic, walls };
 // (omega_i - omega_j)_perp / |omega_i - omega_j|, equal and opposite on the pair, the part along
 // the normal (torsion) removed; at a wall omega_j = 0 and R* = R_i - delta/2, as LIGGGHTS does.
 enum class RollingModel { epsd_type_a, cdt };
+
+// Normal force. hertz_edem (EDEM's form, the paper's Eqs. 2-3): Hertz spring and damping
+// -2 sqrt(5/6) beta sqrt(S_n m*) v_n, not clamped, so it pulls while the spheres part and the
+// restitution is e exactly. hertz_no_tension: the same force clamped at zero, the Coulomb cap on
+// the compressive force only, and the damping constant recalibrated (solved once at set-up) so
+// that the restitution measured is e (lib/dem/src/normal_damping.cpp, README_chung_ooi.md).
+enum class NormalModel { hertz_edem, hertz_no_tension };
 
 // Terms the kernel leaves out when a scene does not use them (all true). Setting one false runs
 // the general path instead, with the term present and doing nothing, so that bench/bench_skips.cpp
@@ -135,6 +143,7 @@ struct Scene {
   Material particle;
   Material wall;                      // density unused
   RollingModel rolling_model = RollingModel::epsd_type_a;  // scene key "rolling_model"
+  NormalModel normal_model = NormalModel::hertz_edem;     // scene key "normal_model"
   double rayleigh_fraction = 0.2;
   std::optional<double> time_step_s;  // overrides rayleigh_fraction
   double settle_max_s = 1.0;
@@ -155,10 +164,26 @@ struct Scene {
   // Stability studies (tests, bench) step past the bound on purpose; scene files cannot.
   bool enforce_time_step_bound = true;
   SkipUnused skip;
+  // What read_scene found runnable but probably not meant (the tools print each).
+  std::vector<std::string> warnings;
 };
 
 // Reads a scene file's JSON (quantities with units); InputError names the bad key.
 Scene read_scene(const nlohmann::json& scene_json);
+
+// What a run of the scene costs, estimated before anything is allocated. InputError (naming
+// particles.count or fill_level, run.revolutions or run.settle) when it exceeds the limits below
+// or the machine's memory. read_scene and the Simulation's filling both ask it.
+inline constexpr long max_particles = 100'000'000;
+inline constexpr double max_steps = 1e10;  // Table 2's whole plant drum takes 2e7
+// Measured peak memory per particle of a dry run (README, "Inputs"), rounded up.
+inline constexpr double bytes_per_particle = 2000.0;
+struct RunSize {
+  long particles;
+  double memory_bytes, steps;
+};
+RunSize run_size(const Scene& scene);
+long particle_count_for(const Scene& scene);  // particles.count, or what fill_level gives
 
 // --------------------------------------------------------------------------------- time step
 
@@ -173,6 +198,10 @@ inline constexpr double max_rayleigh_fraction = 0.5;
 // e = 0.5 the bound is max_rayleigh_fraction (g(z) / g(z at e = 0.5))^2: 0.39 at e = 0.3, 0.26 at
 // 0.1, 0.23 at 0.05, 0.20 at 0.02, each about 0.8 x the limit measured for it, as 0.5 is for 0.5.
 double max_rayleigh_fraction_for(double restitution);
+// The same bound for a normal model: it follows the damping ratio z, which hertz_no_tension
+// raises for a given e (z = 0.23 at e = 0.5 against 0.20 for hertz_edem, 0.45 at 0.3 against
+// 0.33, 1.78 at 0.05 against 0.63): 0.47 T_R at e = 0.5, 0.31 at 0.3, 0.11 at 0.1, 0.05 at 0.05.
+double max_rayleigh_fraction_for(double restitution, NormalModel model);
 
 struct TimeStepPlan {
   double rayleigh_time_s;       // pi R sqrt(rho/G) / (0.1631 nu + 0.8766), smallest particle
@@ -320,6 +349,30 @@ class Simulation {
   friend std::vector<double> water_contents(const Simulation& sim, SamplingMode mode);
   std::unique_ptr<Impl> impl_;
 };
+
+// ----------------------------------------------------------------------- checkpoint header
+// A checkpoint file is "scaleup-checkpoint-<format>" and a NUL, then (format 7 on) the payload's
+// size and its FNV-1a 64 checksum, each 8 bytes little-endian, then the payload. The text
+// prefix is the one format 6 and earlier began with, so an old file is named by its format
+// instead of being called damaged. Defined in checkpoint_header.cpp, which needs nothing but the
+// standard library and InputError (a fuzzer compiles it alone).
+
+struct CheckpointHeader {
+  static constexpr std::uint32_t current_format = 7;
+  std::uint32_t format = 0;
+  std::size_t header_size = 0;      // bytes before the payload
+  std::uint64_t payload_size = 0;
+  std::uint64_t checksum = 0;       // FNV-1a 64 of the payload
+};
+
+// Checks the whole file's bytes: the header, the size (nothing missing or extra) and the
+// checksum. Throws scaleup::InputError "PATH: ..." naming what is wrong (not a checkpoint, format
+// N where this build reads 7, truncated at byte N of M, checksum mismatch); reads nothing outside
+// `bytes` and allocates nothing from a size it reads.
+CheckpointHeader read_checkpoint_header(std::string_view bytes, const std::string& path);
+// The header that read_checkpoint_header accepts in front of this payload.
+std::string checkpoint_header_bytes(std::string_view payload);
+std::uint64_t fnv1a64(std::string_view bytes);
 
 // ------------------------------------------------------------------------------- observables
 

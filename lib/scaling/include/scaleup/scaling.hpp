@@ -40,7 +40,24 @@ enum class Dimension {
 std::string_view dimension_name(Dimension d);   // "length", "flow rate", ...
 std::string_view accepted_units(Dimension d);   // "m, cm, mm, um"
 
-// "20 cm" -> 0.2; a bare number is taken as SI. `key` is only used in the error message.
+// "0.5 rev" -> {0.5, "rev"}: a plain decimal number at the start (after blanks) and the rest,
+// trimmed; nullopt when the text does not start with one.
+struct NumberAndUnit {
+  double number;
+  std::string unit;
+};
+std::optional<NumberAndUnit> split_number_and_unit(std::string_view text);
+std::optional<Dimension> unit_dimension(std::string_view unit);  // "cm" -> length
+
+// The magnitudes a quantity may have, in SI (zero is always allowed; bounds decide that).
+struct PhysicalRange {
+  double smallest, largest;
+  const char* si_unit;
+};
+PhysicalRange physical_range(Dimension d);
+
+// "20 cm" -> 0.2; a bare number is taken as SI. The number is plain decimal ("0x14", "inf" and
+// trailing words are refused) and must lie in physical_range(d). `key` names it in the message.
 double parse_quantity(const nlohmann::json& value, Dimension d, std::string_view key);
 
 enum class Bound { positive, non_negative, any };
@@ -59,8 +76,10 @@ class InputObject {
                                           Bound b = Bound::positive) const;
   double number(std::string_view key, Bound b = Bound::positive) const;
   std::optional<double> optional_number(std::string_view key, Bound b = Bound::positive) const;
-  long integer(std::string_view key, long min_value = 1) const;
-  std::optional<long> optional_integer(std::string_view key, long min_value = 1) const;
+  // Checked against [min_value, max_value] as the JSON holds it, before any narrowing.
+  long integer(std::string_view key, long min_value, long max_value) const;
+  std::optional<long> optional_integer(std::string_view key, long min_value,
+                                       long max_value) const;
   std::string text(std::string_view key) const;
   std::optional<std::string> optional_text(std::string_view key) const;
   bool flag(std::string_view key, bool fallback) const;
@@ -78,11 +97,21 @@ class InputObject {
   mutable std::set<std::string, std::less<>> read_;
 };
 
-// Whole-file JSON; a parse error becomes an InputError naming the file and the line.
+// What any JSON input may be: larger or deeper inputs are refused before they are parsed.
+inline constexpr std::size_t max_input_bytes = 16u << 20;
+inline constexpr std::size_t max_input_depth = 64;
+
+// JSON text parsed within those bounds, duplicate keys refused; every failure is one InputError
+// naming `origin` and where in the text it is.
+nlohmann::json parse_json_text(std::string_view text, const std::string& origin);
+
+// A regular file's JSON (a FIFO, device or directory is refused without reading it).
 nlohmann::json read_json_file(const std::string& path);
 
-// A value shown in an error: strings quoted, numbers as written.
+// A value shown in an error: strings quoted, numbers as written, containers by their size; never
+// more than a short excerpt.
 std::string show_value(const nlohmann::json& value);
+std::string input_excerpt(std::string_view text, std::size_t most_chars = 40);
 
 // ---------------------------------------------------------------------------------------------
 // Design: the five groups of Shen et al. (Sec. 2) and the lab -> plant design built on them.

@@ -1,0 +1,18 @@
+// Fuzz target: a DEM scene, as `scaleup simulate` reads it (read_scene also plans the time step
+// and refuses an unstable one). InputError is the refusal bad input must get; any other exception
+// escapes and, like a crash or a sanitizer report, is a finding.
+#include "scaleup/dem.hpp"
+#include "scaleup/scaling.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  try {
+    scaleup::dem::read_scene(scaleup::parse_json_text(text, "fuzz"));
+  } catch (const scaleup::InputError&) {
+  }
+  return 0;
+}
