@@ -155,10 +155,15 @@ inline constexpr int run_limit_s = 10;
 inline void report_case(const Case& c, const Run& r, bool ok, bool files_same) {
   const char* path = std::getenv("SCALEUP_CORPUS_REPORT");
   if (!path) return;
+  const auto one_line = [](std::string text) {
+    for (std::size_t at; (at = text.find('\n')) != std::string::npos;) text.replace(at, 1, "\\n");
+    return text;
+  };
   std::ofstream(path, std::ios::app)
       << (ok ? "ok" : "FAIL") << "\t" << c.name << "\t" << c.names << "\texit " << r.exit_code
-      << "\t" << (files_same ? "" : "files left/changed\t") << "stderr: " << shown(r.err, 240)
-      << "\tstdout: " << shown(r.out, 80) << "\n";
+      << "\t" << (files_same ? "" : "files left/changed\t")
+      << "stderr: " << one_line(shown(r.err, 240)) << "\tstdout: " << one_line(shown(r.out, 80))
+      << "\n";
 }
 
 inline void check_case(const Case& c, const std::string& group) {

@@ -58,7 +58,8 @@ const std::vector<Case>& simulate_cases() {
       scene("particles.count", "true"),
       scene("particles.count", "250, \"count\": 2500", "particles.count"),
       scene("particles.diameter", "\"30 cm\""),
-      dry("particles.diameter", "\"10 um\""),
+      // A fill level of 10 um spheres is 1.6e10 particles: refused by count before the filling.
+      spray("particles.diameter", "\"10 um\"", "particles.fill_level"),
       scene("particles.diameter", "\"nan mm\""),
       scene("particles.diameter", "\"5 mm x\""),
       scene("particles.diameter", "\"-5 mm\""),
@@ -68,7 +69,7 @@ const std::vector<Case>& simulate_cases() {
       spray("particles.fill_level", "\"inf\""),
       scene("particles.packing_fraction", "0.9"),
       scene("drum.diameter", "\"1e308 m\""),
-      dry("drum.diameter", "\"100 m\""),
+      spray("drum.diameter", "\"100 m\"", "particles.fill_level"),  // 4e8 particles
       scene("drum.diameter", "\"6 cm x\""),
       scene("drum.diameter", "\"6cmcm\""),
       scene("drum.diameter", "\"0x6 cm\""),

@@ -216,7 +216,7 @@ TEST_CASE("design cli: every rejected lab-case input: exit 2, one line naming th
                        {"material.pore_volume", "volume unit"});
   expect_case_rejected({"liquid", "volume"}, "1.01 L/h", {"liquid.volume", "flow rate unit"});
   expect_case_rejected({"load", "mass"}, "1.7", {"load.mass = \"1.7\"", "no unit"});
-  expect_case_rejected({"drum", "diameter"}, nlohmann::json::array(), {"drum.diameter = []"});
+  expect_case_rejected({"drum", "diameter"}, nlohmann::json::array(), {"drum.diameter = [... 0 items]"});
   // Non-finite values.
   expect_case_rejected({"drum", "diameter"}, "inf cm", {"drum.diameter = \"inf cm\"", "finite"});
   expect_case_rejected({"speed"}, "nan rpm", {"speed = \"nan rpm\"", "finite"});

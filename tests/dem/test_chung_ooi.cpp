@@ -150,7 +150,9 @@ TEST_CASE("test 3's step is converged: halving it moves the restitution by under
 
 TEST_CASE("restitution at the engine's default step, 0.2 T_R, both models (recorded)", "[dem][chung_ooi]") {
   // Table 1 spheres (6.2 mm) head-on at 1 m/s, as test_contact checks hertz_edem: what a drum run
-  // gets, where a contact lasts 10-20 steps. 5 % as there.
+  // gets, where a contact lasts 10-20 steps. 5 % as there, where the step is within the bound:
+  // without tension a scene at e = 0.1 is refused it (its bound is 0.105 T_R, the damping ratio
+  // 1.13), and there it measured 0.107.
   for (NormalModel model : both_models) {
     for (double e : {0.1, 0.3, 0.5, 0.7, 0.9}) {
       Material mat;
@@ -158,10 +160,10 @@ TEST_CASE("restitution at the engine's default step, 0.2 T_R, both models (recor
       mat.static_friction = mat.rolling_friction = 0.0;
       const double r = 0.5 * testing::table1_diameter_m, v = 1.0;
       Body low{Vec3::Zero(), Vec3(0.0, 0.5 * v, 0.0), Vec3::Zero(), r}, high{Vec3::Zero(), Vec3(0.0, -0.5 * v, 0.0), Vec3::Zero(), r};
-      const Impact out = pair_impact(mat, model, low, high, 0.2 * rayleigh_time_s(r, mat));
+      const Impact out = pair_impact(mat, model, low, high, 0.2 * rayleigh_time_s(r, mat), false);
       const double measured = (out.velocity[1].y() - out.velocity[0].y()) / v;
       WARN(name_of(model) << ": e = " << e << " at 0.2 T_R: measured " << measured);
-      CHECK(measured == Approx(e).epsilon(0.05));
+      if (0.2 <= max_rayleigh_fraction_for(e, model)) CHECK(measured == Approx(e).epsilon(0.05));
     }
   }
 }

@@ -153,8 +153,11 @@ inline Impact wall_impact(const Material& particle, const Material& wall, Normal
 }
 
 // Two spheres meeting along y (body 1 above body 0), each at its given velocity and spin.
-inline Impact pair_impact(const Material& particle, NormalModel model, Body low, Body high, double dt) {
-  const Scene s = impact_scene(particle, rigid(particle), model, {low.radius, high.radius}, dt);
+// `enforce_bound` false: a step above the bed's stability bound (plan_time_step), to measure it.
+inline Impact pair_impact(const Material& particle, NormalModel model, Body low, Body high, double dt,
+                          bool enforce_bound = true) {
+  Scene s = impact_scene(particle, rigid(particle), model, {low.radius, high.radius}, dt);
+  s.enforce_time_step_bound = enforce_bound;
   const double approach = std::abs(low.velocity.y() - high.velocity.y());
   low.position = Vec3(0.0, 0.0, 0.5 * s.drum_length_m);
   high.position = low.position + Vec3(0.0, low.radius + high.radius + 5.0 * dt * approach, 0.0);

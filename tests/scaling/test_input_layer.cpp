@@ -78,9 +78,9 @@ TEST_CASE("input layer: JSON nested past the bound is refused, not recursed into
 
 TEST_CASE("input layer: a key given twice is refused with its path", "[input]") {
   CHECK(error_of_text(R"({"speed": "17 rpm", "speed": "170 rpm"})") ==
-        "speed: given twice (each key at most once)");
+        "in.json: speed: given twice (each key at most once)");
   CHECK(error_of_text(R"({"a": [1, {"b": 1, "c": {"d": 1, "d": 2}}]})") ==
-        "a[1].c.d: given twice (each key at most once)");
+        "in.json: a[1].c.d: given twice (each key at most once)");
   // The same key in sibling objects is not a duplicate.
   CHECK(error_of_text(R"({"a": {"x": 1}, "b": {"x": 1}, "c": [{"x": 1}, {"x": 2}]})").empty());
 }

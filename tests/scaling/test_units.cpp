@@ -55,7 +55,7 @@ TEST_CASE("rejected quantities name the key and the value", "[units]") {
   CHECK_THAT(message("20 qq", Dimension::length), Catch::Contains("drum.diameter") &&
                                                        Catch::Contains("unknown unit"));
   CHECK_THAT(message("20 rpm", Dimension::length), Catch::Contains("rotational speed unit"));
-  CHECK_THAT(message("cm", Dimension::length), Catch::Contains("no number"));
+  CHECK_THAT(message("cm", Dimension::length), Catch::Contains("no finite decimal number"));
   CHECK_THAT(message("20", Dimension::length), Catch::Contains("no unit"));
   CHECK_THAT(message("inf m", Dimension::length), Catch::Contains("finite"));
   CHECK_THAT(message(nlohmann::json::array(), Dimension::length), Catch::Contains("expected a"));

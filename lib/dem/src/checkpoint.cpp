@@ -96,6 +96,7 @@ std::uint64_t physics_checksum(const Scene& c) {
                      m->static_friction, m->rolling_friction})
       w.value(x);
   w.value(c.rolling_model);
+  w.value(c.normal_model);
   w.value(c.gravity_m_per_s2);
   if (c.spray) {
     const SprayModel& sp = *c.spray;

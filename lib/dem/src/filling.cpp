@@ -28,8 +28,9 @@ std::vector<double> draw_diameters(const Scene& scene, long count, std::mt19937_
 }  // namespace
 
 namespace {
-// Lattice sites for spacing `spacing`, lowest rows first.
-std::vector<Vec3> lattice_sites(const Scene& scene, double spacing, double margin) {
+// Lattice sites for spacing `spacing`, lowest rows first, row by row until `wanted` are there
+// (the particles take the lowest sites; listing the whole drum of a 100 m scene took gigabytes).
+std::vector<Vec3> lattice_sites(const Scene& scene, double spacing, double margin, long wanted) {
   const double d_max = scene.particle_size.max_m();
   const double reach = 0.5 * scene.drum_diameter_m - 0.5 * d_max - margin;
   const double length = scene.drum_length_m;
@@ -42,7 +43,7 @@ std::vector<Vec3> lattice_sites(const Scene& scene, double spacing, double margi
   const double z0 = periodic ? 0.5 * dz : 0.5 * (length - (layers - 1) * dz);
   std::vector<Vec3> sites;
   const int across = static_cast<int>(std::floor(2.0 * reach / spacing)) + 1;
-  for (int iy = 0; iy < across; ++iy) {
+  for (int iy = 0; iy < across && static_cast<long>(sites.size()) < wanted; ++iy) {
     const double y = -reach + iy * spacing;
     for (int ix = 0; ix < across; ++ix) {
       const double x = -reach + ix * spacing;
@@ -65,7 +66,7 @@ std::vector<ParticleState> fill_drum(const Scene& scene) {
   std::vector<Vec3> sites;
   double spacing = 1.5 * d_max;
   for (; spacing >= 1.04 * d_max; spacing -= 0.02 * d_max) {
-    sites = lattice_sites(scene, spacing, 0.5 * (spacing - d_max));
+    sites = lattice_sites(scene, spacing, 0.5 * (spacing - d_max), count);
     if (static_cast<long>(sites.size()) >= count) break;
   }
   if (static_cast<long>(sites.size()) < count)

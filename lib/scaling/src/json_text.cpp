@@ -58,7 +58,7 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& origin)
       case Event::object_start:
       case Event::array_start:
         if (frames.size() >= max_input_depth)
-          throw InputError(path_of(frames) + ": nested deeper than " +
+          throw InputError(origin + ": " + path_of(frames) + ": nested deeper than " +
                            std::to_string(max_input_depth) + " levels");
         frames.push_back(Frame{event == Event::object_start, {}, {}, 0});
         break;
@@ -67,7 +67,8 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& origin)
         const std::string& key = parsed.get_ref<const std::string&>();
         if (!f.keys.insert(key).second) {
           f.key = excerpt(key);
-          throw InputError(path_of(frames) + ": given twice (each key at most once)");
+          throw InputError(origin + ": " + path_of(frames) +
+                           ": given twice (each key at most once)");
         }
         f.key = key;
         break;
@@ -116,7 +117,11 @@ nlohmann::json read_json_file(const std::string& path) {
   }
   ::close(fd);
   text.resize(got);
-  return parse_json_text(text, shown);
+  nlohmann::json value = parse_json_text(text, shown);
+  // Every input file of scaleup is one object; say so with the file's name rather than "input".
+  if (!value.is_object())
+    throw InputError(shown + ": expected a JSON object at the top, not " + show_value(value));
+  return value;
 }
 
 std::string input_excerpt(std::string_view text, std::size_t most_chars) {
