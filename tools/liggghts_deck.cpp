@@ -12,11 +12,8 @@
 #include "scaleup/scaling.hpp"
 
 namespace scaleup::cli {
-namespace {
 
-constexpr double pi = std::numbers::pi;
-
-std::string format(const char* pattern, ...) {
+std::string deck_printf(const char* pattern, ...) {
   char buffer[512];
   va_list args;
   va_start(args, pattern);
@@ -24,6 +21,11 @@ std::string format(const char* pattern, ...) {
   va_end(args);
   return buffer;
 }
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
 
 // A deck line with its provenance in a trailing comment, aligned so that the deck reads as a
 // table of commands against scaleup keys.
@@ -59,7 +61,7 @@ long particle_count(const dem::Scene& s) {
   const double count =
       *s.fill_level * drum_volume_m3 * s.packing_fraction / s.particle_size.mean_volume_m3();
   if (!(count <= max_deck_steps))  // before lround, which has no answer past LONG_MAX
-    throw InputError(format("particles.fill_level = %.4g: %.3g particles, more than a deck takes",
+    throw InputError(deck_printf("particles.fill_level = %.4g: %.3g particles, more than a deck takes",
                             *s.fill_level, count));
   return std::max(1L, std::lround(count));
 }
@@ -97,9 +99,9 @@ struct Vertex {
 };
 
 void facet(std::string& stl, const Vertex& a, const Vertex& b, const Vertex& c, const Vertex& n) {
-  stl += format("  facet normal %.12e %.12e %.12e\n    outer loop\n", n.x, n.y, n.z);
+  stl += deck_printf("  facet normal %.12e %.12e %.12e\n    outer loop\n", n.x, n.y, n.z);
   for (const Vertex* v : {&a, &b, &c})
-    stl += format("      vertex %.12e %.12e %.12e\n", v->x, v->y, v->z);
+    stl += deck_printf("      vertex %.12e %.12e %.12e\n", v->x, v->y, v->z);
   stl += "    endloop\n  endfacet\n";
 }
 
@@ -118,16 +120,16 @@ void materials(std::string& deck, const dem::Scene& s, RollingTransfer how) {
        "material.*). Pairs (1,2) = (2,1) take the wall's values, as scaleup's contact_law.hpp;");
   note(deck, "(2,2) is unused.");
   add(deck,
-      format("fix m1 all property/global youngsModulus peratomtype %.10g %.10g",
+      deck_printf("fix m1 all property/global youngsModulus peratomtype %.10g %.10g",
              youngs_modulus_pa(p), youngs_modulus_pa(w)),
       "E = 2 G (1 + nu) from material/wall.shear_modulus, poisson_ratio");
   add(deck,
-      format("fix m2 all property/global poissonsRatio peratomtype %.10g %.10g", p.poisson_ratio,
+      deck_printf("fix m2 all property/global poissonsRatio peratomtype %.10g %.10g", p.poisson_ratio,
              w.poisson_ratio),
       "material/wall.poisson_ratio");
   const auto pairs = [&](const char* name, double pp, double pw, const char* why) {
     add(deck,
-        format("fix m_%s all property/global %s peratomtypepair 2 %.10g %.10g %.10g %.10g", name,
+        deck_printf("fix m_%s all property/global %s peratomtypepair 2 %.10g %.10g %.10g %.10g", name,
                name, pp, pw, pw, pw),
         why);
   };
@@ -178,27 +180,27 @@ void insertion(std::string& deck, const dem::Scene& s, const DrumMesh& mesh, con
     templates.push_back("pts" + std::to_string(k + 1));
     weights.push_back(numbers[k] * std::pow(sizes_m[k], 3) / mass_sum);
     add(deck,
-        format("fix %s all particletemplate/sphere %ld atom_type 1 density constant %.10g radius "
+        deck_printf("fix %s all particletemplate/sphere %ld atom_type 1 density constant %.10g radius "
                "constant %.10g",
                templates.back().c_str(), template_seed, rho, 0.5 * sizes_m[k]),
         sizes_m.size() == 1
             ? std::string("particles.diameter / 2, material.density")
-            : format("particles.diameter: %.4g mm, number fraction %.4g = mass fraction %.4g",
+            : deck_printf("particles.diameter: %.4g mm, number fraction %.4g = mass fraction %.4g",
                      1e3 * sizes_m[k], numbers[k] / number_sum, weights.back()));
     template_seed = prime_at_least(std::max(template_seed, seed_place) + 1);
   }
   std::string list;
   for (std::size_t k = 0; k < templates.size(); ++k)
-    list += format(" %s %.10g", templates[k].c_str(), weights[k]);
-  add(deck, format("fix pdd all particledistribution/discrete %ld %zu%s", seed_pick,
+    list += deck_printf(" %s %.10g", templates[k].c_str(), weights[k]);
+  add(deck, deck_printf("fix pdd all particledistribution/discrete %ld %zu%s", seed_pick,
                    templates.size(), list.c_str()));
   // Inside the facets (the polygon's inscribed circle), whole particles only (all_in), so that no
   // particle starts in the wall or across the periodic seam.
   const double fill_r = 0.5 * s.drum_diameter_m - mesh.sagitta_m - 0.05 * d.min_m();
-  add(deck, format("region fill cylinder z 0 0 %.10g 0 %.10g units box", fill_r, s.drum_length_m),
+  add(deck, deck_printf("region fill cylinder z 0 0 %.10g 0 %.10g units box", fill_r, s.drum_length_m),
       "inside the drum's facets, 0 <= z <= drum.length");
   add(deck,
-      format("fix ins all insert/pack seed %ld distributiontemplate pdd maxattempt 1000 "
+      deck_printf("fix ins all insert/pack seed %ld distributiontemplate pdd maxattempt 1000 "
              "insert_every once overlapcheck yes all_in yes vel constant 0 0 0 "
              "particles_in_region %ld region fill",
              seed_place, count),
@@ -266,7 +268,7 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   const double drum_r = 0.5 * s.drum_diameter_m, length = s.drum_length_m;
   const double d_min = s.particle_size.min_m(), d_max = s.particle_size.max_m();
   const double margin = 2.0 * d_max;  // the box only has to hold the mesh and its particles
-  const std::string step_source = format("time_step = %.4g s", dt);
+  const std::string step_source = deck_printf("time_step = %.4g s", dt);
 
   std::string deck;
   note(deck, "LIGGGHTS 3.x input deck written by `scaleup export liggghts " + o.scene_name + "`.");
@@ -275,7 +277,7 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   deck += differences;
   deck += rolling_note(s, o.rolling);
   note(deck,
-       format("- Drum: %d x %d facet pairs, standing off the cylinder by up to %.3g m (%.2g %%",
+       deck_printf("- Drum: %d x %d facet pairs, standing off the cylinder by up to %.3g m (%.2g %%",
               mesh.segments, mesh.rings, mesh.sagitta_m, 100.0 * mesh.sagitta_m / (0.5 * d_min)));
   note(deck, "  of the smallest radius); scaleup's wall is the exact cylinder.");
   note(deck,
@@ -297,12 +299,12 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   add(deck, "units si");
   add(deck, "processors 1 1 *", "MPI ranks cut the drum into slabs along its axis z");
   add(deck,
-      format("region box block %.10g %.10g %.10g %.10g %.10g %.10g units box", -drum_r - margin,
+      deck_printf("region box block %.10g %.10g %.10g %.10g %.10g %.10g units box", -drum_r - margin,
              drum_r + margin, -drum_r - margin, drum_r + margin, periodic ? 0.0 : -margin,
              periodic ? length : length + margin),
       "drum.diameter, drum.length");
   add(deck, "create_box 2 box");
-  add(deck, format("neighbor %.10g bin", 0.25 * d_min),
+  add(deck, deck_printf("neighbor %.10g bin", 0.25 * d_min),
       "skin d/4: LIGGGHTS ran this slice fastest with it (of d/10, d/4, d/2)");
   add(deck, "neigh_modify delay 0");
   deck += "\n";
@@ -311,11 +313,11 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   add(deck, "pair_style gran model hertz tangential history rolling_friction cdt",
       "Hertz-Mindlin no-slip (EDEM form), cdt rolling: see header");
   add(deck, "pair_coeff * *");
-  add(deck, format("timestep %.10g", dt),
+  add(deck, deck_printf("timestep %.10g", dt),
       s.time_step_s ? "time_step.seconds"
-                    : format("time_step.rayleigh_fraction %.4g x T_R %.6g s (smallest particle)",
+                    : deck_printf("time_step.rayleigh_fraction %.4g x T_R %.6g s (smallest particle)",
                              plan.rayleigh_fraction, plan.rayleigh_time_s));
-  add(deck, format("fix gravi all gravity %.10g vector 0 -1 0", s.gravity_m_per_s2),
+  add(deck, deck_printf("fix gravi all gravity %.10g vector 0 -1 0", s.gravity_m_per_s2),
       "gravity along -y");
   deck += "\n";
   add(deck, "fix drum all mesh/surface file drum.stl type 2",
@@ -329,17 +331,17 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   add(deck, "fix integr all nve/sphere", "velocity Verlet, as scaleup");
   add(deck, "compute rke all erotate/sphere");
   add(deck, "thermo_style custom step atoms ke c_rke");
-  add(deck, format("thermo %ld", std::max(1L, deck_steps(0.05 / dt, step_source))),
+  add(deck, deck_printf("thermo %ld", std::max(1L, deck_steps(0.05 / dt, step_source))),
       "every 0.05 s simulated");
   add(deck, "thermo_modify norm no");
   deck += "\n";
 
   const std::string settle_source =
-      o.settle_given.empty() ? format("run.settle = %.4g s", settle_s) : o.settle_given;
+      o.settle_given.empty() ? deck_printf("run.settle = %.4g s", settle_s) : o.settle_given;
   // Truncated, as Simulation::settle's limit.
   const long settle_steps = deck_steps(std::floor(settle_s / dt), settle_source);
-  add(deck, format("run %ld", settle_steps),
-      format("settle %.4g s with the drum at rest (%s)", settle_s,
+  add(deck, deck_printf("run %ld", settle_steps),
+      deck_printf("settle %.4g s with the drum at rest (%s)", settle_s,
              o.settle_s ? "--settle" : "run.settle"));
   add(deck, "unfix ins");
   if (!turns) {
@@ -349,34 +351,34 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
     return deck;
   }
   add(deck,
-      format("fix spin all move/mesh mesh drum rotate origin 0 0 0 axis 0 0 1 period %.10g",
+      deck_printf("fix spin all move/mesh mesh drum rotate origin 0 0 0 axis 0 0 1 period %.10g",
              period_s),
-      format("speed %.6g rad/s, counter-clockwise seen from +z", s.speed_rad_per_s));
+      deck_printf("speed %.6g rad/s, counter-clockwise seen from +z", s.speed_rad_per_s));
   if (o.bench_steps > 0) {
-    add(deck, format("run %ld", deck_steps(0.3 / dt, step_source)),
+    add(deck, deck_printf("run %ld", deck_steps(0.3 / dt, step_source)),
         "0.3 s to start the bed rolling, as bench/bench_slice.cpp");
     note(deck,
          "Timed: read 'Loop time of X on P procs for N steps with M atoms' of the next two runs.");
-    add(deck, format("run %ld", o.bench_steps), "--bench-steps");
-    add(deck, format("run %ld", o.bench_steps), "--bench-steps, again: best of two");
+    add(deck, deck_printf("run %ld", o.bench_steps), "--bench-steps");
+    add(deck, deck_printf("run %ld", o.bench_steps), "--bench-steps, again: best of two");
     return deck;
   }
-  const std::string speed_source = format("speed = %.4g rpm", s.speed_rad_per_s * 30.0 / pi);
+  const std::string speed_source = deck_printf("speed = %.4g rpm", s.speed_rad_per_s * 30.0 / pi);
   const long rotation_steps = deck_steps(
       revolutions * period_s / dt,
-      o.revolutions_given.empty() ? format("run.revolutions = %.4g", revolutions)
+      o.revolutions_given.empty() ? deck_printf("run.revolutions = %.4g", revolutions)
                                   : o.revolutions_given);
   const long last_steps = std::min(rotation_steps, deck_steps(period_s / dt, speed_source));
   const double dump_s = o.dump_every_s > 0.0 ? o.dump_every_s : 0.05 * period_s;
   const long dump_every = std::max(
       1L, deck_steps(dump_s / dt, o.dump_every_given.empty() ? speed_source : o.dump_every_given));
   if (rotation_steps > last_steps)
-    add(deck, format("run %ld", rotation_steps - last_steps),
-        format("run.revolutions %.4g: all but the last revolution", revolutions));
-  add(deck, format("dump bed all custom %ld dump_*.txt id x y z radius vx vy vz", dump_every),
-      format("every %.4g s of rotation: the angle of repose over the last revolution",
+    add(deck, deck_printf("run %ld", rotation_steps - last_steps),
+        deck_printf("run.revolutions %.4g: all but the last revolution", revolutions));
+  add(deck, deck_printf("dump bed all custom %ld dump_*.txt id x y z radius vx vy vz", dump_every),
+      deck_printf("every %.4g s of rotation: the angle of repose over the last revolution",
              dump_every * dt));
-  add(deck, format("run %ld", last_steps), "the last revolution");
+  add(deck, deck_printf("run %ld", last_steps), "the last revolution");
   return deck;
 }
 

@@ -61,4 +61,7 @@ std::vector<std::string> deck_omissions(const dem::Scene& scene, const DeckOptio
 inline constexpr double max_deck_steps = 1e12;
 long deck_steps(double steps, const std::string& source);
 
+// printf into a string, for the deck's lines (at most 511 characters each).
+std::string deck_printf(const char* pattern, ...);
+
 }  // namespace scaleup::cli

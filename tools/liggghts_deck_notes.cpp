@@ -12,15 +12,6 @@
 namespace scaleup::cli {
 namespace {
 
-std::string format(const char* pattern, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, pattern);
-  std::vsnprintf(buffer, sizeof buffer, pattern, args);
-  va_end(args);
-  return buffer;
-}
-
 bool sampling_is_default(const dem::Sampling& s) {
   const dem::Sampling d;
   return s.axial_fractions == d.axial_fractions &&
@@ -39,14 +30,14 @@ std::vector<std::string> deck_omissions(const dem::Scene& s, const DeckOptions& 
   std::vector<std::string> out;
   if (s.spray) {
     const dem::SprayModel& p = *s.spray;
-    out.push_back(format("spray (%zu nozzle(s), %.4g L/h, %.3g mm droplets): not carried, "
+    out.push_back(deck_printf("spray (%zu nozzle(s), %.4g L/h, %.3g mm droplets): not carried, "
                          "LIGGGHTS-PUBLIC has no spray; no liquid is added",
                          p.nozzles.size(), p.flow_rate_m3_per_s * 3.6e6,
                          p.droplet_diameter_m * 1e3));
   }
   if (s.liquid) {
     const dem::LiquidModel& l = *s.liquid;
-    out.push_back(format("liquid (pore volume %.4g mL/g, transfer coefficient %.4g, %s transfer, "
+    out.push_back(deck_printf("liquid (pore volume %.4g mL/g, transfer coefficient %.4g, %s transfer, "
                          "mass_follows_liquid %s): not carried; no liquid is held or moved and "
                          "every particle keeps its dry mass",
                          l.pore_volume_m3_per_kg * 1e3, l.transfer_coefficient,
@@ -55,19 +46,19 @@ std::vector<std::string> deck_omissions(const dem::Scene& s, const DeckOptions& 
                          l.mass_follows_liquid ? "true" : "false"));
   }
   if (s.spray || s.liquid || !sampling_is_default(s.sampling))
-    out.push_back(format("sampling (%zu axial samples of %d particles, %d axial bins%s): not "
+    out.push_back(deck_printf("sampling (%zu axial samples of %d particles, %d axial bins%s): not "
                          "carried; the deck samples no water contents, it dumps positions only",
                          s.sampling.axial_fractions.size(), s.sampling.particles_per_sample,
                          s.sampling.axial_bins,
                          s.sampling.every_s || s.sampling.every_revolutions ? ", an interval"
                                                                             : ""));
   if (s.replay)
-    out.push_back(format("replay (record %.3g revolution(s)): not carried; every step is "
+    out.push_back(deck_printf("replay (record %.3g revolution(s)): not carried; every step is "
                          "simulated",
                          s.replay->record_revolutions));
   const dem::SizeDistribution& d = s.particle_size;
   if (d.kind == dem::SizeDistribution::Kind::normal && d.std_m > 0.0)
-    out.push_back(format("particles.diameter normal (mean %.4g mm, std %.4g mm): approximated by "
+    out.push_back(deck_printf("particles.diameter normal (mean %.4g mm, std %.4g mm): approximated by "
                          "9 constant sizes over mean +- 3 std (LIGGGHTS-PUBLIC templates take a "
                          "constant radius)",
                          d.mean_m * 1e3, d.std_m * 1e3));
@@ -82,8 +73,8 @@ std::vector<std::string> deck_omissions(const dem::Scene& s, const DeckOptions& 
 
 long deck_steps(double steps, const std::string& source) {
   if (!(steps >= 0.0) || !(steps <= max_deck_steps))
-    throw InputError(source + ": " + format("%.3g", steps) + " steps, more than the " +
-                     format("%.0e", max_deck_steps) + " a deck may run");
+    throw InputError(source + ": " + deck_printf("%.3g", steps) + " steps, more than the " +
+                     deck_printf("%.0e", max_deck_steps) + " a deck may run");
   return std::lround(steps);
 }
 
