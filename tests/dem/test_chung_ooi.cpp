@@ -168,7 +168,7 @@ TEST_CASE("restitution at the engine's default step, 0.2 T_R, both models (recor
   }
 }
 
-TEST_CASE("without tension the normal force never pulls; EDEM's form pulls as the spheres part",
+TEST_CASE("without tension the normal force never pulls, while EDEM's form pulls as the spheres part",
           "[dem][chung_ooi][wall]") {
   // The rebound speed of a sphere on the plane, sampled every step: while the clamped force is
   // zero the sphere flies at constant speed; EDEM's attraction slows it after its peak speed.
@@ -192,7 +192,7 @@ TEST_CASE("without tension the normal force never pulls; EDEM's form pulls as th
   }
 }
 
-TEST_CASE("scene key normal_model selects the model; a bad value names the key", "[dem][chung_ooi][scene]") {
+TEST_CASE("scene key normal_model selects the model, and a bad value names the key", "[dem][chung_ooi][scene]") {
   nlohmann::json j = {{"drum", {{"diameter", "10 cm"}, {"length", "4 cm"}}},
                       {"speed", "10 rpm"},
                       {"particles", {{"diameter", "5 mm"}, {"count", 100}}},

@@ -95,7 +95,7 @@ TEST_CASE("the neighbour list holds exactly the pairs within reach of a brute-fo
   }
 }
 
-TEST_CASE("every contact is listed until a particle has moved half the skin; history is carried",
+TEST_CASE("every contact is listed until a particle has moved half the skin, and history is carried",
           "[dem][neighbours]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
