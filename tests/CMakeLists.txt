@@ -2,6 +2,16 @@ include(Catch)
 # One object holds Catch2's main so that each test binary does not recompile the 17k-line header.
 add_library(catch_main OBJECT catch_main.cpp)
 target_link_libraries(catch_main PUBLIC Catch2::Catch2)
+if(SCALEUP_SANITIZE)
+  target_compile_options(catch_main PRIVATE -O0)  # as the tests below
+endif()
+
+# A test that hangs fails. The sanitized DEM runs 10-12x slower than Release (the checks keep
+# the contact loops from vectorising): the longest test takes 20 s in Release and 215 s there.
+set(test_timeout_s 300)
+if(SCALEUP_SANITIZE)
+  set(test_timeout_s 1500)
+endif()
 
 # One test binary per library (tests mirror lib/ and tools/); each folder's *.cpp go into it.
 function(scaleup_test name)
@@ -16,7 +26,12 @@ function(scaleup_test name)
     SCALEUP_EXE="$<TARGET_FILE:scaleup>"
     SCALEUP_DATA_DIR="${PROJECT_SOURCE_DIR}/data/experiments")
   add_dependencies(test_${name} scaleup)
-  catch_discover_tests(test_${name} PROPERTIES TIMEOUT 300)
+  # Under the sanitizers the test code itself is built at -O0: it compiles in half the time of
+  # -O2 and is never the hot part of a test (the library it calls keeps -O2).
+  if(SCALEUP_SANITIZE)
+    target_compile_options(test_${name} PRIVATE -O0)
+  endif()
+  catch_discover_tests(test_${name} PROPERTIES TIMEOUT ${test_timeout_s})
 endfunction()
 
 scaleup_test(scaling scaleup_scaling)
@@ -25,6 +40,11 @@ scaleup_test(dem scaleup_dem OpenMP::OpenMP_CXX)
 # build them with the library's own options (-march=native ...): the inline code they share with
 # it is then the same code, and the pair pass under test is the one the engine runs.
 get_target_property(dem_options scaleup_dem COMPILE_OPTIONS)
+# They keep the build's optimisation under the sanitizers too: a file's options come after its
+# target's, so this -O2 overrides the -O0 above.
+if(SCALEUP_SANITIZE)
+  list(APPEND dem_options -O2)
+endif()
 set_source_files_properties(dem/test_pair_kernel.cpp dem/test_neighbours.cpp dem/test_chung_ooi.cpp
   PROPERTIES COMPILE_OPTIONS "${dem_options}")
 scaleup_test(rsd scaleup_rsd)

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# Installs what is missing (Debian 12, as root), builds in Release and runs the whole test suite
-# (the fuzz corpora replayed among it), then each libFuzzer target for a bounded time
-# (tools/fuzz.sh, build-fuzz/). Any failure or finding stops it with a non-zero exit.
-# The suite under AddressSanitizer and UndefinedBehaviorSanitizer is tools/sanitize.sh; it is
-# not called here until a clean run of it has been measured (README, "Inputs and their limits").
+# Installs what is missing (Debian 12, as root), builds everything with AddressSanitizer and
+# UndefinedBehaviorSanitizer and runs the whole test suite under them (tools/sanitize.sh,
+# build-asan/; the fuzz corpora are replayed among it), then each libFuzzer target for a bounded
+# time (tools/fuzz.sh, build-fuzz/). Any failure, sanitizer finding or fuzz crash stops it with
+# a non-zero exit.
+# The suite runs once, in the sanitized build: it is the same tests with every memory access and
+# every undefined operation checked, and a second, Release run of them would not fit CI's time
+# (README, "Inputs and their limits"). The Release build is the README's first command.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$(nproc)"
-ctest --test-dir build --output-on-failure -j"$(nproc)"
-bash tools/fuzz.sh
+bash tools/sanitize.sh
+FUZZ_SECONDS=${FUZZ_SECONDS:-20} bash tools/fuzz.sh

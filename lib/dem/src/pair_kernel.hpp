@@ -36,9 +36,13 @@ struct V3 {
 };
 // Vec3 arrays as flat doubles (Eigen stores a Vector3d as three contiguous doubles), indexed so
 // that the vectoriser sees a base plus a scaled index and can gather.
+// An empty array (a term the scene compiles out keeps none) has no element to ask for its data:
+// reading through its null data() is undefined (UBSan's finding), so it gives a null pointer.
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
-[[gnu::always_inline]] inline const double* flat(const std::vector<Vec3>& a) { return a.data()->data(); }
-[[gnu::always_inline]] inline double* flat(std::vector<Vec3>& a) { return a.data()->data(); }
+[[gnu::always_inline]] inline const double* flat(const std::vector<Vec3>& a) {
+  return a.empty() ? nullptr : a.data()->data();
+}
+[[gnu::always_inline]] inline double* flat(std::vector<Vec3>& a) { return a.empty() ? nullptr : a.data()->data(); }
 [[gnu::always_inline]] inline V3 load(const double* a, int i) { return {a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
 [[gnu::always_inline]] inline void store(double* a, int i, const V3& b) {
   a[3 * i] = b.x, a[3 * i + 1] = b.y, a[3 * i + 2] = b.z;
