@@ -1,6 +1,7 @@
 // Chung & Ooi (2011) tests 1-3 (normal impacts) through the engine, for both normal models, and
 // the no-tension model's set-up: its damping, the scene key, the time-step bound. Set-ups,
-// references and tolerances: ../shared/benchmarks/chung-ooi.md, README_chung_ooi.md.
+// references and tolerances: ../shared/benchmarks/chung-ooi.md and README.md ("Chung & Ooi (2011)
+// and the normal models").
 #include "test_chung_ooi.hpp"
 
 #include "../../lib/dem/src/contact_law.hpp"  // hertz_restitution, normal_damping: lib/dem internals

@@ -4,7 +4,8 @@
 // them: applications/DEMApplication/tests/DEM3D_chung_ooi_tests) are the reference. Test 6 and 8
 // separate the normal models: EDEM's form pulls at the end of a contact and its cap mu |F_n| keeps
 // friction working then, so its sliding regime misses beta = x1 - 1 (issue 16); that deviation is
-// recorded (WARN), the no-tension model's is asserted. Tolerances: README_chung_ooi.md.
+// recorded (WARN), the no-tension model's is asserted. Tolerances: README.md, "Chung & Ooi (2011)
+// and the normal models".
 #include "test_chung_ooi.hpp"
 
 #include <catch2/catch.hpp>

@@ -45,7 +45,7 @@ enum class RollingModel { epsd_type_a, cdt };
 // -2 sqrt(5/6) beta sqrt(S_n m*) v_n, not clamped, so it pulls while the spheres part and the
 // restitution is e exactly. hertz_no_tension: the same force clamped at zero, the Coulomb cap on
 // the compressive force only, and the damping constant recalibrated (solved once at set-up) so
-// that the restitution measured is e (lib/dem/src/normal_damping.cpp, README_chung_ooi.md).
+// that the restitution measured is e (lib/dem/src/normal_damping.cpp; README.md, "Chung & Ooi").
 enum class NormalModel { hertz_edem, hertz_no_tension };
 
 // Terms the kernel leaves out when a scene does not use them (all true). Setting one false runs
