@@ -39,6 +39,13 @@ if(SCALEUP_SANITIZE)
   add_compile_options(${scaleup_sanitizer_flags})
   add_link_options(${scaleup_sanitizer_flags})
 endif()
+# Code that is never a run's hot part (test code, Catch's main, the command layer) builds at -O0
+# under the sanitizers: CLI11, Catch2 and the JSON library make it twice as slow to compile at
+# -O2, and a run's time is the libraries' (which keep the build's -O2). Empty otherwise.
+set(scaleup_cold_code_options "")
+if(SCALEUP_SANITIZE)
+  set(scaleup_cold_code_options -O0)
+endif()
 
 # The fuzz build: lib/scaling and the few lib/dem readers the targets call (tests/fuzz), built
 # with coverage instrumentation (fuzzer-no-link; each target links libFuzzer's own main). It

@@ -2,12 +2,10 @@ include(Catch)
 # One object holds Catch2's main so that each test binary does not recompile the 17k-line header.
 add_library(catch_main OBJECT catch_main.cpp)
 target_link_libraries(catch_main PUBLIC Catch2::Catch2)
-if(SCALEUP_SANITIZE)
-  target_compile_options(catch_main PRIVATE -O0)  # as the tests below
-endif()
+target_compile_options(catch_main PRIVATE ${scaleup_cold_code_options})
 
-# A test that hangs fails. The sanitized DEM runs 10-12x slower than Release (the checks keep
-# the contact loops from vectorising): the longest test takes 20 s in Release and 215 s there.
+# A test that hangs fails. The sanitized DEM runs 10-12x slower than Release (ASan keeps GCC
+# from vectorising the contact loops): the longest test takes 20 s in Release and 215 s there.
 set(test_timeout_s 300)
 if(SCALEUP_SANITIZE)
   set(test_timeout_s 1500)
@@ -26,11 +24,7 @@ function(scaleup_test name)
     SCALEUP_EXE="$<TARGET_FILE:scaleup>"
     SCALEUP_DATA_DIR="${PROJECT_SOURCE_DIR}/data/experiments")
   add_dependencies(test_${name} scaleup)
-  # Under the sanitizers the test code itself is built at -O0: it compiles in half the time of
-  # -O2 and is never the hot part of a test (the library it calls keeps -O2).
-  if(SCALEUP_SANITIZE)
-    target_compile_options(test_${name} PRIVATE -O0)
-  endif()
+  target_compile_options(test_${name} PRIVATE ${scaleup_cold_code_options})
   catch_discover_tests(test_${name} PROPERTIES TIMEOUT ${test_timeout_s})
 endfunction()
 
@@ -40,8 +34,8 @@ scaleup_test(dem scaleup_dem OpenMP::OpenMP_CXX)
 # build them with the library's own options (-march=native ...): the inline code they share with
 # it is then the same code, and the pair pass under test is the one the engine runs.
 get_target_property(dem_options scaleup_dem COMPILE_OPTIONS)
-# They keep the build's optimisation under the sanitizers too: a file's options come after its
-# target's, so this -O2 overrides the -O0 above.
+# They keep the build's optimisation under the sanitizers too (not scaleup_cold_code_options): a
+# file's options come after its target's, so this -O2 overrides the target's -O0.
 if(SCALEUP_SANITIZE)
   list(APPEND dem_options -O2)
 endif()

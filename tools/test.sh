@@ -6,7 +6,7 @@
 # a non-zero exit.
 # The suite runs once, in the sanitized build: it is the same tests with every memory access and
 # every undefined operation checked, and a second, Release run of them would not fit CI's time
-# (README, "Inputs and their limits"). The Release build is the README's first command.
+# (README, under its two commands). The Release build is the README's first command.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
