@@ -225,7 +225,10 @@ void run_verify(VerifyOptions o) {
                   {"particles", {scales[0].built.description["particles"],
                                  scales[1].built.description["particles"]}},
                   {"run_revolutions", {scales[0].built.scene.revolutions,
-                                       scales[1].built.scene.revolutions}}};
+                                       scales[1].built.scene.revolutions}},
+                  {"time_step_s", {scales[0].built.description["time_step_s"],
+                                   scales[1].built.description["time_step_s"]}},
+                  {"fidelity", to_json(fidelity)}};
   if (o.dry_run) {
     std::printf("%s\n", planned.dump(2).c_str());
     return;

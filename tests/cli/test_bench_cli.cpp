@@ -1,5 +1,7 @@
 // `scaleup bench fidelity --quick` through the real executable: the structure of fidelity.json,
-// the reference's own error of zero, the plot, and the refusals of bad options.
+// the reference's own error of zero, the plot, and the refusals of bad options. The checks of one
+// run's files are SECTIONs of one TEST_CASE (ctest runs each TEST_CASE in its own process, so
+// the bench is run once).
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -34,8 +36,7 @@ const QuickBench& quick_bench() {
   return b;
 }
 
-TEST_CASE("bench fidelity --quick writes the table, fidelity.json and fidelity.svg", "[bench]") {
-  const QuickBench& b = quick_bench();
+void check_table(const QuickBench& b) {
   const json j = json::parse(slurp(b.dir / "fidelity.json"));
   for (const char* key : {"noise_floor", "rows", "pareto_front", "recommended", "reference",
                           "timings", "error_definition", "quick"})
@@ -84,9 +85,9 @@ TEST_CASE("bench fidelity --quick writes the table, fidelity.json and fidelity.s
   CHECK(b.run.out.find("recommended default for verify: ") != std::string::npos);
 }
 
-TEST_CASE("bench fidelity's plot is a scatter with the floor and the front", "[bench]") {
+void check_plot(const QuickBench& b) {
   namespace svg = scaleup::testing::svg;
-  const std::string text = slurp(quick_bench().dir / "fidelity.svg");
+  const std::string text = slurp(b.dir / "fidelity.svg");
   const std::vector<svg::Element> doc = svg::parse(text);
   // One scatter per knob (reference, shear, Rayleigh, diameter, verify's default) and the
   // front's line.
@@ -96,6 +97,12 @@ TEST_CASE("bench fidelity's plot is a scatter with the floor and the front", "[b
   CHECK(text.find("plant replicate noise floor") != std::string::npos);
   CHECK(text.find("Pareto front") != std::string::npos);
   CHECK(svg::lower(text).find("nan") == std::string::npos);
+}
+
+TEST_CASE("bench fidelity --quick writes the table, fidelity.json and a scatter plot", "[bench]") {
+  const QuickBench& b = quick_bench();
+  SECTION("the table and fidelity.json") { check_table(b); }
+  SECTION("the plot: a scatter with the floor and the front") { check_plot(b); }
 }
 
 TEST_CASE("bench fidelity refuses bad options with one line naming the option", "[bench]") {

@@ -1,6 +1,7 @@
 // `scaleup verify` through the real executable on a tiny coarse-grained case (about 160 spheres
-// per slice, spray over about two revolutions): its files, the broken-Fr proposal, checkpoint and
-// resume through a real SIGINT, and its refusals.
+// per slice, spray over two revolutions): its files, the broken-Fr proposal, checkpoint and
+// resume through a real SIGINT, and its refusals. ctest runs each TEST_CASE in its own process,
+// so what reads one run's files is one TEST_CASE with a SECTION per check: the run is made once.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -34,7 +35,7 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
   return a;
 }
 
-// Two replicates at each scale: shared by the tests that read its files.
+// Two replicates at each scale: shared by the sections that read its files.
 const fs::path& replicated_run() {
   static const fs::path dir = [] {
     const fs::path d = fresh("verify_cli", "replicated");
@@ -86,8 +87,7 @@ int check_xml_and_count_paths(const std::string& text) {
   return paths;
 }
 
-TEST_CASE("verify writes every file, with the documented keys and finite numbers", "[verify]") {
-  const fs::path& d = replicated_run();
+void check_files(const fs::path& d) {
   for (const char* f : {"report.json", "report.txt", "rsd.svg", "rsd_vs_time.svg",
                         "rsd_curves_lab.csv", "rsd_curves_plant.csv", "rsd_lab_seed1.csv",
                         "rsd_lab_seed2.csv", "rsd_plant_seed1.csv", "rsd_plant_seed2.csv"})
@@ -118,8 +118,7 @@ TEST_CASE("verify writes every file, with the documented keys and finite numbers
   CHECK(slurp(d / "report.txt").find("verdict: ") != std::string::npos);
 }
 
-TEST_CASE("verify's plots parse as XML and hold one path per curve", "[verify]") {
-  const fs::path& d = replicated_run();
+void check_plots(const fs::path& d) {
   for (const char* f : {"rsd.svg", "rsd_vs_time.svg"}) {
     INFO(f);
     const std::string svg = slurp(d / f);
@@ -149,11 +148,13 @@ TEST_CASE("a proposal that breaks Fr is reported with its broken group and simul
   CHECK(plant_rpm == Approx(28.284).epsilon(1e-4));
 }
 
-TEST_CASE("verify stopped by SIGINT resumes to the curves of an uninterrupted run", "[verify]") {
+// Seed 1 of `replicated`'s runs, interrupted by a real SIGINT once both scales have checkpointed
+// and resumed: the same curves, bit for bit.
+void check_sigint_resume(const fs::path& replicated) {
   const fs::path d = fresh("verify_cli", "interrupted");
   const std::string command =
       command_line(with({"verify", lab, "--scale", "2", "--out", d.string(), "--checkpoint-every",
-                         "0.5 s"},
+                         "0.2 s"},
                         tiny)) +
       " >" + quoted(d.string() + ".out") + " 2>" + quoted(d.string() + ".err");
   const pid_t pid = fork();
@@ -180,7 +181,7 @@ TEST_CASE("verify stopped by SIGINT resumes to the curves of an uninterrupted ru
   INFO(resumed.err);
   REQUIRE(resumed.exit_code == 0);
   const json a = json::parse(slurp(d / "report.json"));
-  const json b = json::parse(slurp(replicated_run() / "report.json"));
+  const json b = json::parse(slurp(replicated / "report.json"));
   CHECK(a["timings"]["resumed"] == true);
   for (int s = 0; s < 2; ++s) {
     INFO("scale " << s);
@@ -189,6 +190,16 @@ TEST_CASE("verify stopped by SIGINT resumes to the curves of an uninterrupted ru
     CHECK(a["scales"][s]["runs"][0]["rsd_at_end_of_spray"] ==
           b["scales"][s]["runs"][0]["rsd_at_end_of_spray"]);
     CHECK(a["scales"][s]["runs"][0]["steps"] == b["scales"][s]["runs"][0]["steps"]);
+  }
+}
+
+TEST_CASE("verify with replicates: every file, plots that parse, and a SIGINT resume that reproduces it",
+          "[verify]") {
+  const fs::path& d = replicated_run();
+  SECTION("every file, with the documented keys and finite numbers") { check_files(d); }
+  SECTION("plots that parse as XML and hold one path per curve") { check_plots(d); }
+  SECTION("stopped by SIGINT, it resumes to the curves of the uninterrupted run") {
+    check_sigint_resume(d);
   }
 }
 
@@ -239,13 +250,15 @@ TEST_CASE("verify records its fidelity knobs and replays the steady flow", "[ver
   }
   CHECK(slurp(d / "report.txt").find("replay 1 rev recorded") != std::string::npos);
   // Softer contacts lengthen the step as G^-1/2 (Rayleigh time ~ sqrt(rho / G)): 0.3 / (the
-  // default fraction) x sqrt(2) times the default run's step.
-  const json plain = json::parse(slurp(replicated_run() / "report.json"));
-  const double fraction = plain["fidelity"]["rayleigh_fraction"];
+  // default fraction) x sqrt(2) times the default run's step, as its dry run plans it.
+  const Run plain = run_scaleup(with({"verify", lab, "--scale", "2", "--dry-run"}, tiny));
+  REQUIRE(plain.exit_code == 0);
+  const json plan = json::parse(plain.out);
+  const double fraction = plan["fidelity"]["rayleigh_fraction"];
   for (int i = 0; i < 2; ++i)
     CHECK(report["scales"][i]["scene"]["time_step_s"].get<double>() ==
-          Approx(0.3 / fraction * std::sqrt(2.0) *
-                 plain["scales"][i]["scene"]["time_step_s"].get<double>()).epsilon(1e-9));
+          Approx(0.3 / fraction * std::sqrt(2.0) * plan["time_step_s"][i].get<double>())
+              .epsilon(1e-9));
 }
 
 TEST_CASE("verify --geometry full simulates the whole drum with end walls", "[verify]") {
@@ -287,6 +300,8 @@ TEST_CASE("verify --dry-run plans without running", "[verify]") {
   REQUIRE(r.exit_code == 0);
   const json plan = json::parse(r.out);
   CHECK(plan["runs"] == 2);
+  CHECK(plan["time_step_s"].size() == 2);
+  CHECK(plan["fidelity"].contains("rayleigh_fraction"));
   CHECK(plan["planned_particle_steps"].get<double>() > 0);
   CHECK(plan["eta_estimate_s"].get<double>() > 0);
 }

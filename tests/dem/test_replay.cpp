@@ -50,7 +50,10 @@ double revolution_s(const Scene& s) { return 2.0 * M_PI / s.speed_rad_per_s; }
 TEST_CASE("replay conserves liquid and ends the spray when the direct run does",
           "[dem][replay]") {
   for (auto transfer : {LiquidModel::Transfer::per_contact, LiquidModel::Transfer::per_step}) {
-    const Scene s = replay_slice(transfer);
+    // Twice the slice's spray rate: the spray ends in ~3 rev, still five recorded passes after
+    // the recording, and the direct run that checks the schedule stops there.
+    Scene s = replay_slice(transfer);
+    s.spray->flow_rate_m3_per_s *= 2.0;
     Scene direct_scene = s;
     direct_scene.replay.reset();
     Simulation replayed(s), direct(direct_scene);
