@@ -119,44 +119,50 @@ TEST_CASE("overlapping initial positions are pushed apart or stopped, never NaN"
   CHECK_THROWS_AS(Simulation(s, two).step(1), GuardTripped);
 }
 
-TEST_CASE("the dynamic angle of repose grows with the drum speed", "[dem][bed][rotating]") {
-  // A coarse version of the Table 3 small slice (D = 10 cm, 5 mm spheres instead of 2.5 mm, so
-  // that it runs in CI); LIGGGHTS on the real slice here: 30.9, 32.9, 35.8 degrees at 5, 12.7
-  // and 25 rpm (issue #3). Each speed turns one revolution and averages the last half (a quarter
-  // was too short: a rounding-level change of the contact loop flipped the sign below).
-  std::vector<double> angles;
-  for (double rpm : {5.0, 12.7, 25.0}) {
-    Scene s = small_slice(0.3, rpm, 5e-3);
-    s.drum_length_m = 0.022;
-    Simulation sim(s);
-    sim.settle();
-    const double dt = sim.time_step().time_step_s;
-    const double revolution_s = 60.0 / rpm;
-    sim.step(static_cast<long>(0.5 * revolution_s / dt));
-    double sum = 0.0;
-    int fitted = 0;
-    for (int k = 0; k < 20; ++k) {
-      sim.step(static_cast<long>(0.025 * revolution_s / dt));
-      const Observables o = observe(sim);
-      if (!o.surface_fitted) continue;
-      sum += o.angle_of_repose_deg;
-      ++fitted;
-    }
-    REQUIRE(fitted >= 10);
-    angles.push_back(sum / fitted);
-    WARN(rpm << " rpm: dynamic angle of repose " << angles.back() << " degrees");
+// The dynamic angle of repose of a slice turning at `rpm`: settled, half a revolution to develop
+// the flow, then the mean of 20 fitted surfaces over the next half (a quarter was too short: a
+// rounding-level change of the contact loop moved the mean by degrees).
+double dynamic_angle_deg(double rpm, double rolling_friction) {
+  Scene s = small_slice(0.3, rpm, 5e-3);
+  s.drum_length_m = 0.022;
+  s.particle.rolling_friction = rolling_friction;
+  s.wall.rolling_friction = rolling_friction;
+  Simulation sim(s);
+  sim.settle();
+  const double dt = sim.time_step().time_step_s;
+  const double revolution_s = 60.0 / rpm;
+  sim.step(static_cast<long>(0.5 * revolution_s / dt));
+  double sum = 0.0;
+  int fitted = 0;
+  for (int k = 0; k < 20; ++k) {
+    sim.step(static_cast<long>(0.025 * revolution_s / dt));
+    const Observables o = observe(sim);
+    if (!o.surface_fitted) continue;
+    sum += o.angle_of_repose_deg;
+    ++fitted;
   }
-  // Faster drums lift the bed higher before it rolls back (Mellmann 2001). In this coarse slice
-  // the rise from 5 to 25 rpm (0.7-3.3 degrees in the runs seen: 46.5 -> 49.7 with the scalar
-  // contact loop, 48.1 -> 48.8 with a first vectorised one, 48.3 -> 50.1 with the present one)
-  // is of the order of its avalanche noise, so only its sign is asserted; runs are
-  // deterministic, so this does not flicker on one build.
-  CHECK(angles[2] > angles[0]);
-  // Measured here: 48.3, 47.6 and 50.1 degrees, above LIGGGHTS' 31-36 because the rolling
-  // models differ: EDEM type A (the paper's, ours) puts mu_r F_n R_i against each particle's own
-  // spin, LIGGGHTS' cdt puts mu_r F_n R* (half of R_i for equal spheres) against the relative
-  // spin. Without rolling friction this slice stands at 29 degrees. Bounds: a rolling bed.
-  for (double a : angles) {
+  REQUIRE(fitted >= 10);
+  return sum / fitted;
+}
+
+TEST_CASE("a turning slice rolls at a dynamic angle that rolling friction raises",
+          "[dem][bed][rotating]") {
+  // A coarse version of the Table 3 small slice (D = 10 cm, 5 mm spheres instead of 2.5 mm, so
+  // that it runs in CI) at 25 rpm (Fr = 0.035, the rolling regime). Rolling resistance holds the
+  // surface steeper (Zhou et al. 1999, Physica A 269:536, rolling friction raises the angle of
+  // repose). Measured here: 50.1 degrees with Table 1's mu_r (EDEM type A: mu_r F_n R_i against
+  // each particle's own spin, twice LIGGGHTS' cdt moment for equal spheres, hence above LIGGGHTS'
+  // 35.8 on the real slice, issue #3) and 29 without; the bound below keeps half that rise.
+  // The angle's change with speed is not asserted: from 5 to 100 rpm this slice measured 48.3,
+  // 47.6, 50.1, 46.4, 49.5, 51.9, 51.7 and 47.7 degrees (5, 12.7, 25, 40, 50, 60, 80, 100 rpm),
+  // no trend above its avalanche noise of +-2.5 degrees at a few hundred particles.
+  const double with_rolling = dynamic_angle_deg(25.0, Material{}.rolling_friction);
+  const double without = dynamic_angle_deg(25.0, 0.0);
+  WARN("25 rpm: dynamic angle " << with_rolling << " degrees with rolling friction, " << without
+                                << " without");
+  CHECK(with_rolling > without + 10.0);
+  // Bounds: a rolling bed, neither slumping flat nor centrifuging.
+  for (double a : {with_rolling, without}) {
     CHECK(a > 20.0);
     CHECK(a < 60.0);
   }
