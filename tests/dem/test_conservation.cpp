@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 
 using namespace scaleup::dem;
 using namespace scaleup::dem::testing;
@@ -126,11 +128,15 @@ TEST_CASE("a run of steps in one call is bit-identical to the same steps one at 
   // its drops change the masses and move liquid between touching particles.
   Scene s = sprayed_rolling_bed();
   s.spray->start_delay_s = 0.01;
-  Simulation whole(s), single(s);
+  // One settled bed, and its checkpoint as the other's start (bit for bit: the test above).
+  Simulation whole(s);
+  whole.settle();
+  const std::string path = "one_call_test.bin";
+  whole.save_checkpoint(path);
+  Simulation single = Simulation::load_checkpoint(s, path);
+  std::remove(path.c_str());
   whole.set_threads(2);
   single.set_threads(2);
-  whole.settle();
-  single.settle();
   const long steps = static_cast<long>(0.02 / whole.time_step().time_step_s);
   whole.step(steps);
   for (long k = 0; k < steps; ++k) single.step(1);

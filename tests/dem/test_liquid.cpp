@@ -122,7 +122,7 @@ TEST_CASE("a spraying slice conserves liquid, wets every particle and evens out"
   s.settle_max_s = 0.6;
   s.liquid = LiquidModel{};
   SprayModel spray;
-  spray.flow_rate_m3_per_s = 3.0e-3 / 3600.0;  // 3 L/h on ~0.01 kg: the spray ends in ~4 rev
+  spray.flow_rate_m3_per_s = 6.0e-3 / 3600.0;  // 6 L/h on ~0.01 kg: the spray ends in ~2 rev
   spray.nozzles = {Nozzle{0.01, 0.0, 0.02}};
   s.spray = spray;
   Simulation sim(s);

@@ -58,15 +58,13 @@ struct Reader {
 };
 
 // One list of fields for both directions, so that save and load cannot drift apart.
-template <class IO, class P, class N, class S>
-void fields(IO& io, P& p, N& nl, S& s) {
-  io.vector(p.x); io.vector(p.v); io.vector(p.v_end); io.vector(p.w); io.vector(p.f);
-  io.vector(p.torque); io.vector(p.rolling); io.vector(p.radius); io.vector(p.mass);
-  io.vector(p.inv_mass); io.vector(p.inv_inertia); io.vector(p.id);
-  nl.state(io);
-  io.vector(s.wall_shear); io.vector(s.end_shear);
+// The arrays come from their declarations (Simulation::Impl::each_particle_array,
+// NeighbourList::each_pair_array), so that an array added there is saved and checked here.
+template <class IO, class S>
+void fields(IO& io, S& s) {
+  S::each_particle_array(s, [&io](auto& a, Sized) { io.vector(a); });
+  s.neighbours.state(io);
   io.value(s.drum_speed); io.value(s.step_count); io.value(s.time); io.value(s.rotation_start);
-  io.vector(s.liquid); io.vector(s.dry_mass); io.vector(s.capacity); io.vector(s.pair_flow);
   io.value(s.sprayed); io.value(s.spray_target); io.value(s.droplet_mass); io.value(s.droplets_due);
   io.value(s.droplets); io.value(s.supersaturated); io.value(s.next_nozzle); io.value(s.settling);
   io.value(s.max_overlap_last); io.value(s.max_overlap_seen); io.value(s.touching_pairs);
@@ -177,19 +175,14 @@ void require_consistent(const Simulation::Impl& s) {
     if (!ok)
       throw InputError(std::string("damaged: ") + what + " disagree with the particle count");
   };
-  for (std::size_t size : {p.v.size(), p.v_end.size(), p.w.size(), p.f.size(), p.torque.size(),
-                           p.rolling.size(), p.radius.size(), p.mass.size(), p.inv_mass.size(),
-                           p.inv_inertia.size(), p.id.size(), s.wall_shear.size()})
-    need(size == n, "the particle arrays");
-  for (std::size_t size : {s.end_shear.size(), s.liquid.size(), s.dry_mass.size(),
-                           s.capacity.size()})
-    need(size == 0 || size == n, "the per-particle arrays");
+  Simulation::Impl::each_particle_array(s, [&](const auto& a, Sized sized) {
+    need(a.size() == n || (sized == Sized::when_used && a.empty()), "the particle arrays");
+  });
   const NeighbourList& nl = s.neighbours;
   const std::size_t pairs = nl.partner.size();
-  for (std::size_t size : {nl.row.size(), nl.image.size(), nl.shear.size(), nl.touching.size(),
-                           nl.partner_force.size(), nl.partner_torque.size(),
-                           nl.partner_rolling.size(), nl.in_pair.size()})
-    need(size == pairs, "the neighbour list's pair arrays");
+  NeighbourList::each_pair_array(nl, [&](const auto& a, NeighbourList::PairRole) {
+    need(a.size() == pairs, "the neighbour list's pair arrays");
+  });
   const auto rows_ok = [&](const std::vector<int>& start) {
     if (start.empty()) return pairs == 0;
     if (start.size() != n + 1 || start.front() != 0 ||
@@ -226,9 +219,9 @@ std::string read_whole_file(const std::string& path) {
 
 template <class IO>
 void NeighbourList::state(IO& io) {
-  io.vector(row_start); io.vector(row); io.vector(partner); io.vector(image); io.vector(shear);
-  io.vector(touching); io.vector(partner_force); io.vector(partner_torque); io.vector(partner_rolling);
-  io.vector(in_start); io.vector(in_pair); io.value(origin_); io.value(cell_m_); io.value(cell_z_);
+  io.vector(row_start); io.vector(in_start);
+  each_pair_array(*this, [&io](auto& a, PairRole) { io.vector(a); });
+  io.value(origin_); io.value(cell_m_); io.value(cell_z_);
   io.value(nx_); io.value(ny_); io.value(nz_); io.vector(cell_start_); io.vector(cell_items_);
   io.vector(cell_of_); io.vector(x_at_build_); io.value(rebuilds_);
 }
@@ -238,7 +231,7 @@ void Simulation::save_checkpoint(const std::string& path) const {
   std::string payload;
   Writer w{payload};
   SceneSignature::of(s).io(w);
-  fields(w, s.p, s.neighbours, s);
+  fields(w, s);
   if (s.replay) replay_fields(w, *s.replay);
   const bool has_end = s.spray_end.has_value();
   w.value(has_end);
@@ -276,7 +269,7 @@ Simulation Simulation::load_checkpoint(const Scene& scene, const std::string& pa
     SceneSignature saved{};
     saved.io(r);
     require_same_scene(saved, SceneSignature::of(s));
-    fields(r, s.p, s.neighbours, s);
+    fields(r, s);
     if (s.replay) {
       Replay& rp = *s.replay;
       replay_fields(r, rp);

@@ -210,20 +210,17 @@ void NeighbourList::rebuild(Particles& p) {
     {
       for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
       const std::size_t npairs = row_start[n];
-      for (auto* a : {&row, &partner}) a->resize(npairs);
-      image.resize(npairs);
-      for (auto* a : {&shear, &partner_force, &partner_torque}) a->resize(npairs);
-      touching.resize(npairs);
-      partner_rolling.resize(npairs);
+      each_pair_array(*this, [npairs](auto& a, PairRole) { a.resize(npairs); });
     }
     const int k0 = row_start[lo], k1 = row_start[hi];
     std::copy_n(found.begin(), used, partner.begin() + k0);
     std::copy_n(found_image.begin(), used, image.begin() + k0);
-    std::fill(shear.begin() + k0, shear.begin() + k1, Vec3::Zero());
-    std::fill(touching.begin() + k0, touching.begin() + k1, std::uint8_t{0});
-    std::fill(partner_force.begin() + k0, partner_force.begin() + k1, Vec3::Zero());
-    std::fill(partner_torque.begin() + k0, partner_torque.begin() + k1, Vec3::Zero());
-    std::fill(partner_rolling.begin() + k0, partner_rolling.begin() + k1, 0.0);
+    // History starts at zero and is carried over below where the pair was listed before.
+    each_pair_array(*this, [k0, k1](auto& a, PairRole role) {
+      if (role != PairRole::list)
+        std::fill(a.begin() + k0, a.begin() + k1,
+                  zero_of<typename std::remove_reference_t<decltype(a)>::value_type>());
+    });
     for (std::size_t i = lo; i < hi; ++i) {
       const int b = row_start[i], e = row_start[i + 1];
       std::fill(row.begin() + b, row.begin() + e, static_cast<int>(i));
@@ -245,7 +242,6 @@ void NeighbourList::rebuild(Particles& p) {
   in_start.assign(n + 1, 0);
   for (std::size_t k = 0; k < npairs; ++k) ++in_start[partner[k] + 1];
   for (std::size_t i = 0; i < n; ++i) in_start[i + 1] += in_start[i];
-  in_pair.resize(npairs);
   cell_fill_.assign(in_start.begin(), in_start.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     for (int k = row_start[i]; k < row_start[i + 1]; ++k) in_pair[cell_fill_[partner[k]]++] = k;

@@ -68,6 +68,21 @@ class NeighbourList {
 
   std::size_t pairs() const { return partner.size(); }
 
+  // What a rebuild does to a per-pair array: fills it from the search (the list itself), carries
+  // it over from the last build where the pair was listed (the contact history), or zeroes it
+  // (what the last pass gave the partner).
+  enum class PairRole { list, history, output };
+  // Every array with one entry per listed pair, listed once: the rebuild sizes them by it and
+  // zeroes the outputs, the checkpoint stores and checks them (checkpoint.cpp). The history's
+  // carry-over (rebuild, renumber) names its arrays itself: a spring flips sign with the pair.
+  template <class N, class F> static void each_pair_array(N& nl, F&& fn) {
+    fn(nl.row, PairRole::list); fn(nl.partner, PairRole::list); fn(nl.image, PairRole::list);
+    fn(nl.in_pair, PairRole::list);
+    fn(nl.shear, PairRole::history); fn(nl.touching, PairRole::history);
+    fn(nl.partner_force, PairRole::output); fn(nl.partner_torque, PairRole::output);
+    fn(nl.partner_rolling, PairRole::output);
+  }
+
  private:
   void bin(const Particles& p);
   Domain domain_;

@@ -3,6 +3,7 @@
 
 #include "scaleup/dem.hpp"
 
+#include <type_traits>
 #include <vector>
 
 namespace scaleup::dem {
@@ -10,6 +11,15 @@ namespace scaleup::dem {
 // Below this many particles a whole step takes tens of microseconds, about what waking and
 // joining a team of threads in each of a step's five parallel loops costs: run them serially.
 inline constexpr std::size_t parallel_threshold = 2000;
+
+// Whether an array of the run's state always has one entry per particle (or per listed pair),
+// or may be empty when the scene has no use for it (no liquid, no end walls).
+enum class Sized { always, when_used };
+
+// The zero of an array's entries, for resizing (Eigen leaves a default Vec3 uninitialised).
+template <class T> T zero_of() {
+  if constexpr (std::is_same_v<T, Vec3>) return Vec3::Zero(); else return T{};
+}
 
 struct Particles {
   std::vector<Vec3> x;           // position (m)
@@ -25,21 +35,22 @@ struct Particles {
   std::vector<double> inv_inertia;  // 1 / (2/5 m R^2), solid sphere
   std::vector<int> id;           // stable identity for output
 
+  // Every array above, listed once: resizing, renumbering in space and the checkpoint with its
+  // size checks (simulation.cpp, checkpoint.cpp) all go through this list, so a field added to
+  // the struct and here is carried by each of them. `fn(array, Sized)`; p const or not.
+  template <class P, class F> static void each_array(P& p, F&& fn) {
+    fn(p.x, Sized::always); fn(p.v, Sized::always); fn(p.v_end, Sized::always);
+    fn(p.w, Sized::always); fn(p.f, Sized::always); fn(p.torque, Sized::always);
+    fn(p.rolling, Sized::always); fn(p.radius, Sized::always); fn(p.mass, Sized::always);
+    fn(p.inv_mass, Sized::always); fn(p.inv_inertia, Sized::always); fn(p.id, Sized::always);
+  }
+
   std::size_t size() const { return x.size(); }
 
   void resize(std::size_t n) {
-    x.resize(n, Vec3::Zero());
-    v.resize(n, Vec3::Zero());
-    v_end.resize(n, Vec3::Zero());
-    w.resize(n, Vec3::Zero());
-    f.resize(n, Vec3::Zero());
-    torque.resize(n, Vec3::Zero());
-    rolling.resize(n, 0.0);
-    radius.resize(n, 0.0);
-    mass.resize(n, 0.0);
-    inv_mass.resize(n, 0.0);
-    inv_inertia.resize(n, 0.0);
-    id.resize(n, 0);
+    each_array(*this, [n](auto& a, Sized) {
+      a.resize(n, zero_of<typename std::remove_reference_t<decltype(a)>::value_type>());
+    });
   }
 
   void set_mass(std::size_t i, double m) {

@@ -205,17 +205,12 @@ void Simulation::Impl::rebuild_neighbours() {
 
 void Simulation::Impl::sort_in_space() {
   const std::vector<int> order = neighbours.cell_order(p);
-  auto permute = [&](auto& a) {
+  each_particle_array(*this, [&](auto& a, Sized) {
     if (a.empty()) return;
     std::remove_reference_t<decltype(a)> sorted(a.size());
     for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = a[order[k]];
     a.swap(sorted);
-  };
-  permute(p.x); permute(p.v); permute(p.v_end); permute(p.w); permute(p.f); permute(p.torque);
-  permute(p.rolling); permute(p.radius); permute(p.mass); permute(p.inv_mass);
-  permute(p.inv_inertia); permute(p.id);
-  permute(wall_shear); permute(end_shear);
-  permute(liquid); permute(dry_mass); permute(capacity); permute(liquid_delta);
+  });
   neighbours.renumber(order);
 }
 

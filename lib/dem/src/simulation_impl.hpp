@@ -43,8 +43,19 @@ struct Simulation::Impl {
   std::vector<double> liquid;        // kg held by each particle
   std::vector<double> dry_mass;
   std::vector<double> capacity;      // kg each can hold in its pores
+  // Scratch of one transfer pass, written whole before it is read: not state, so neither
+  // renumbered nor checkpointed.
   std::vector<double> pair_flow;     // kg moved i -> j in a pair this step
   std::vector<double> liquid_delta;  // kg each particle gives (-) or gets in its own row
+
+  // Every per-particle array of the run, listed once: the particles' own and those above.
+  // Renumbering in space and the checkpoint with its size checks derive from this list.
+  template <class S, class F> static void each_particle_array(S& s, F&& fn) {
+    Particles::each_array(s.p, fn);
+    fn(s.wall_shear, Sized::always); fn(s.end_shear, Sized::when_used);
+    fn(s.liquid, Sized::when_used); fn(s.dry_mass, Sized::when_used);
+    fn(s.capacity, Sized::when_used);
+  }
   double sprayed = 0.0;              // kg
   double spray_target = 0.0;         // kg
   double droplet_mass = 0.0;         // kg

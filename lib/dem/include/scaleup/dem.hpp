@@ -355,10 +355,11 @@ class Simulation {
 // size and its FNV-1a 64 checksum, each 8 bytes little-endian, then the payload. The text
 // prefix is the one format 6 and earlier began with, so an old file is named by its format
 // instead of being called damaged. Defined in checkpoint_header.cpp, which needs nothing but the
-// standard library and InputError (a fuzzer compiles it alone).
+// standard library and InputError (a fuzzer compiles it alone). Format 8 stores the arrays in
+// the order of their declarations (each_particle_array, each_pair_array) and no scratch arrays.
 
 struct CheckpointHeader {
-  static constexpr std::uint32_t current_format = 7;
+  static constexpr std::uint32_t current_format = 8;
   std::uint32_t format = 0;
   std::size_t header_size = 0;      // bytes before the payload
   std::uint64_t payload_size = 0;
