@@ -51,16 +51,26 @@ TEST_CASE("renumbering in space changes the order of the particles, not their mo
   Simulation unsorted = Simulation::load_checkpoint(sprayed_rolling_bed(false), path);
   std::remove(path.c_str());
   REQUIRE(unsorted.touching_pairs() > 2 * static_cast<long>(unsorted.size()));
-  const long steps = 200;
-  sorted.step(steps);
-  unsorted.step(steps);
-
-  bool renumbered = false;
-  for (std::size_t i = 0; i < sorted.size(); ++i) renumbered = renumbered || sorted.ids()[i] != static_cast<int>(i);
-  CHECK(renumbered);
+  // On until a rebuild has sorted the bed (every 8th rebuild sorts): when that falls depends on
+  // how the bed flows, which rounding changes (the 185th rebuild came within 200 steps, and after
+  // the contact law was written once, with the wall's tangential dashpot rounded otherwise,
+  // within 250).
+  const auto renumbered = [&] {
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+      if (sorted.ids()[i] != static_cast<int>(i)) return true;
+    return false;
+  };
+  long stepped = 0;
+  for (; stepped < 1000 && !renumbered(); stepped += 50) {
+    sorted.step(50);
+    unsorted.step(50);
+  }
+  INFO("sorted after " << stepped << " steps");
+  REQUIRE(renumbered());
   // The sort changes the order of each particle's force sum, so the runs part by rounding, which
-  // the rolling bed amplifies. Measured 2026-12-16: 1.0e-17 m after 200 steps. With the springs
-  // carried without their change of sign 2.4e-5 m, and with them dropped at the sort 2.5e-5 m.
+  // the rolling bed amplifies. Measured 2026-12-16: 1.0e-17 m after 200 steps; 2026-12-18:
+  // 1.4e-17 m after 250 steps and 1.9e-15 m after 800. With the springs carried without their
+  // change of sign 2.4e-5 m, and with them dropped at the sort 2.5e-5 m.
   const double gap = largest_gap_m(sorted, unsorted);
   INFO("largest gap " << gap << " m");
   CHECK(gap < 1e-12);
@@ -79,8 +89,8 @@ TEST_CASE("renumbering in space changes the order of the particles, not their mo
   sorted.save_checkpoint(path);
   Simulation resumed = Simulation::load_checkpoint(sprayed_rolling_bed(true), path);
   std::remove(path.c_str());
-  sorted.step(steps);
-  resumed.step(steps);
+  sorted.step(200);
+  resumed.step(200);
   bool identical = true;
   for (std::size_t i = 0; i < sorted.size(); ++i)
     identical = identical && sorted.ids()[i] == resumed.ids()[i] && sorted.positions()[i] == resumed.positions()[i];
