@@ -67,7 +67,7 @@ long particle_count(const dem::Scene& s) {
 }
 
 // Where LIGGGHTS 3.8's models (src/normal_model_hertz.h, tangential_model_history.h,
-// rolling_model_cdt.h) differ from scaleup's (lib/dem/src/contact_law.hpp, forces.cpp).
+// rolling_model_cdt.h) differ from scaleup's (lib/dem/src/contact_law.hpp).
 constexpr const char* differences = R"(#
 # Same mechanics as scaleup's lib/dem, with these known differences:
 # - Contact law: LIGGGHTS' hertz model has EDEM's forms, as scaleup: S_n = 2 E* sqrt(R* delta),

@@ -1,5 +1,6 @@
-// The vectorised pair pass (lib/dem/src/pair_kernel.hpp, compute_pairs) against the scalar law
-// (contact_law.hpp, hertz_mindlin, as the wall pass calls it) on random contacts: per-particle
+// The vectorised pair pass (lib/dem/src/pair_kernel.hpp, compute_pairs, through the law's kernels
+// in contact_law.hpp, which the wall pass calls too) against the law written again here from the
+// paper's equations, scalar, on Eigen vectors, with branches, on random contacts: per-particle
 // forces, torques and rolling moments, the springs left in the list, the touching bits, the
 // history forgotten when a contact ends; every compiled-in variant the force pass dispatches to,
 // both normal models. Built with the library's flags (tests/CMakeLists.txt), so that this is the
@@ -90,7 +91,47 @@ Setup random_contacts(double spread, bool periodic, std::uint64_t seed) {
   return s;
 }
 
-// LIGGGHTS' cdt torque on i, as forces.cpp has it (written again here as the reference).
+// The law from Shen et al. Eqs. 2-10 as contact_law.hpp's header states it, written apart from
+// its kernels and in the equations' own forms: F_el = 4/3 E* sqrt(R*) delta^3/2, and the
+// tangential dashpot from its own root, sqrt(S_t m*), where the kernels take it from the normal
+// one. `shear` is the pair's spring, updated in place.
+struct Reference {
+  Vec3 force, tangential;
+  double normal, elastic, undamped;  // undamped: F_n before the floor (is the contact pulling?)
+};
+
+Reference reference_law(bool friction, const ContactConstants& c, double overlap, double r_red, double m_red,
+                        const Vec3& n, const Vec3& v_rel, double v_n_end, Vec3& shear) {
+  Reference out{};
+  const double s_n = 2.0 * c.modulus * std::sqrt(r_red * overlap);
+  out.elastic = 4.0 / 3.0 * c.modulus * std::sqrt(r_red) * std::pow(overlap, 1.5);
+  out.undamped = out.elastic - c.damping * std::sqrt(s_n * m_red) * v_n_end;
+  out.normal = std::max(out.undamped, c.normal_floor);
+  out.force = out.normal * n;
+  out.tangential = Vec3::Zero();
+  if (!friction) return out;
+  const Vec3 v_t = v_rel - v_rel.dot(n) * n;
+  // The spring turned into the tangent plane, its length kept, then stretched (Eq. 10).
+  if (shear.squaredNorm() > 0.0) {
+    const double length = shear.norm();
+    shear -= shear.dot(n) * n;
+    if (shear.squaredNorm() > 0.0) shear *= length / shear.norm();
+  }
+  shear += v_t * dt;
+  const double s_t = 8.0 * c.shear_modulus * std::sqrt(r_red * overlap);
+  Vec3 f_t = -s_t * shear - c.tangential_damping * std::sqrt(s_t * m_red) * v_t;
+  const double cap = c.friction * std::abs(out.normal);
+  if (f_t.norm() > cap) {
+    f_t *= cap / f_t.norm();
+    shear = -f_t / s_t;
+  }
+  out.tangential = f_t;
+  out.force += f_t;
+  return out;
+}
+
+// LIGGGHTS' cdt torque on i (rolling_model_cdt.h): mu_r F_el R along the spin, less its part
+// along the normal.
 Vec3 cdt(double mu_r, double elastic, double radius, const Vec3& spin, const Vec3& n) {
   if (!(spin.squaredNorm() > 0.0)) return Vec3::Zero();
   const Vec3 t = (mu_r * elastic * radius / spin.norm()) * spin;
@@ -140,25 +181,24 @@ Coverage compare(const ContactConstants& c, const Setup& setup) {
     const Vec3 v_rel = p.v[i] - p.v[j] - (a_i * p.w[i] + a_j * p.w[j]).cross(nrm);
     const double v_n_end = (p.v_end[i] - p.v_end[j]).dot(nrm);
     const double r_red = ri * rj / (ri + rj);
-    const ContactForce cf = hertz_mindlin<Friction>(c, overlap, r_red, m_red, nrm, v_rel, v_n_end, shear[k], dt);
-    const double s_n = 2.0 * c.modulus * std::sqrt(r_red * overlap);
-    cover.clamped += (2.0 / 3.0) * s_n * overlap - c.damping * std::sqrt(s_n * m_red) * v_n_end < 0.0;
-    force[i] += cf.force;
-    force[j] -= cf.force;
+    const Reference law = reference_law(Friction, c, overlap, r_red, m_red, nrm, v_rel, v_n_end, shear[k]);
+    cover.clamped += law.undamped < 0.0;
+    force[i] += law.force;
+    force[j] -= law.force;
     if (Friction) {
-      const Vec3 f_t = cf.force - cf.normal * nrm;
-      cover.sliding += f_t.norm() > (1.0 - 1e-9) * c.friction * std::abs(cf.normal) && f_t.norm() > 0.0;
+      const Vec3& f_t = law.tangential;
+      cover.sliding += f_t.norm() > (1.0 - 1e-9) * c.friction * std::abs(law.normal) && f_t.norm() > 0.0;
       torque[i] -= a_i * nrm.cross(f_t);
       torque[j] -= a_j * nrm.cross(f_t);
     }
     if (Rolling == Roll::cdt) {
-      const Vec3 tau = cdt(c.rolling, elastic_normal_force(cf, overlap), r_red, p.w[i] - p.w[j], nrm);
+      const Vec3 tau = cdt(c.rolling, law.elastic, r_red, p.w[i] - p.w[j], nrm);
       torque[i] -= tau;
       torque[j] += tau;
     }
     if (Rolling == Roll::type_a) {
-      rolling[i] += c.rolling * std::abs(cf.normal) * ri;
-      rolling[j] += c.rolling * std::abs(cf.normal) * rj;
+      rolling[i] += c.rolling * std::abs(law.normal) * ri;
+      rolling[j] += c.rolling * std::abs(law.normal) * rj;
     }
     worst = std::max(worst, overlap / std::min(ri, rj));
   }
@@ -193,8 +233,8 @@ Coverage compare(const ContactConstants& c, const Setup& setup) {
                   nl.partner_torque[k] == Vec3::Zero() && nl.partner_rolling[k] == 0.0;
   }
 
-  // Equal to rounding: the two compute the same expressions in other orders (and with other fused
-  // multiply-adds), so each sum may differ in its last bits, 1e-12 of the largest term here.
+  // Equal to rounding: the two compute the same law in other forms and orders (and with other
+  // fused multiply-adds), so each sum may differ in its last bits, 1e-12 of the largest term here.
   const double f_tol = 1e-12 * largest(force), t_tol = 1e-12 * std::max(largest(torque), 1e-30);
   const double s_tol = 1e-12 * largest(shear);
   long bad_force = 0, bad_torque = 0, bad_rolling = 0, bad_shear = 0, bad_bits = 0;

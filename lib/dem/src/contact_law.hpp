@@ -4,7 +4,15 @@
 //   tangential  F_t = -S_t delta_t - 2 sqrt(5/6) beta sqrt(S_t m*) v_t, S_t = 8 G* sqrt(R* delta),
 //               |F_t| <= mu_s |F_n| (the spring is rescaled to the cap while sliding)
 //   rolling     tau = -mu_r |F_n| R_i omega_i / |omega_i|                  (EDEM type A)
-//               or LIGGGHTS' cdt, mu_r F_n,elastic R* against the relative spin (forces.cpp)
+//               or LIGGGHTS' cdt, mu_r F_n,elastic R against the relative spin
+// This file is the law's one place: the pair pass's vector loop (pair_kernel.hpp) and the scalar
+// wall pass (forces.cpp) call the same sub-model kernels, stateless functions on plain doubles
+// and V3 (v3.hpp) with selects where a branch would stop the vectoriser. hertz_mindlin composes
+// them at compile time, so that a pass pays only for the terms its scene uses (Friction, Roll).
+// A sub-model is added as one more kernel here, a flag of the pass's template that hertz_mindlin
+// tests with `if constexpr`, and what it gives in ContactTerms; the passes decide only where the
+// terms go (which particle, which arm).
+//
 // The normal model (Scene::normal_model) decides what happens as the spheres part. hertz_edem:
 // F_n is not clamped at zero, the contact ends when the overlap does, and the restitution is the
 // input e exactly for this damping (normal_damping.cpp; tests/dem/test_contact, test_chung_ooi).
@@ -17,6 +25,7 @@
 #pragma once
 
 #include "scaleup/dem.hpp"
+#include "v3.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +37,11 @@ struct ContactConstants {
   double shear_modulus;  // G* (Pa)
   double damping;        // normal, >= 0: -2 sqrt(5/6) beta (hertz_edem), or solved for e without tension
   double tangential_damping;  // -2 sqrt(5/6) beta in either model: the clamp changes the normal force only
+  // The tangential dashpot over the normal one, tangential_damping sqrt(S_t m*) / (damping
+  // sqrt(S_n m*)) = sqrt(4 G* / E*) tangential_damping / damping (S_t / S_n = 8 G* / 2 E* at one
+  // root, Eqs. 6, 10; the second factor is 1 for hertz_edem): the law takes the tangential
+  // dashpot from the normal one without a second square root per contact, in pairs and at walls.
+  double shear_damping_ratio;
   double friction;       // mu_s
   double rolling;        // mu_r
   double normal_floor;   // F_n = max(F_n, normal_floor): -infinity (hertz_edem) or 0 (no tension)
@@ -49,54 +63,128 @@ double normal_damping(double restitution, NormalModel model);
 // material and one wall material the wall's values describe the particle-wall pair.
 ContactConstants contact_constants(const Material& a, const Material& b, NormalModel model);
 
-// One contact's forces, from the geometry and relative velocity at the contact point.
-struct ContactForce {
-  Vec3 force;         // on particle i (the partner gets -force)
-  double normal;      // signed normal force (positive = repulsive)
-  double stiffness;   // S_n = 2 E* sqrt(R* delta)
-};
+// Which rolling term a pass compiles in: type A sums a moment per particle that the kick applies
+// (it must see the whole step's spin to stop it without reversing it); cdt is a torque per contact.
+enum class Roll { none, type_a, cdt };
 
-// The Hertz part of the normal force alone, 4/3 E* sqrt(R*) delta^3/2 (cdt rolling). Computed in
-// another order than inside hertz_mindlin on purpose: sharing that product would change how the
-// compiler fuses F_n's multiply-add there, and a pass with cdt compiled in at mu_r = 0 would no
-// longer reproduce one without it bit for bit (tests/dem/test_skips.cpp).
-inline double elastic_normal_force(const ContactForce& cf, double overlap) {
-  return overlap * cf.stiffness * (2.0 / 3.0);
+// ---- The sub-models. -----------------------------------------------------------------------
+
+// Normal, elastic: Hertz's spring at this overlap, S_n = 2 E* sqrt(R* delta); its root also sets
+// the tangential spring.
+struct HertzSpring {
+  double root;       // sqrt(R* delta)
+  double stiffness;  // S_n
+};
+[[gnu::always_inline]] inline HertzSpring hertz_spring(const ContactConstants& c, double overlap,
+                                                       double reduced_radius) {
+  const double root = std::sqrt(reduced_radius * overlap);
+  return {root, 2.0 * c.modulus * root};
 }
 
-// `shear` is the pair's tangential spring (updated in place); `n` points from j to i; `v_rel` is
-// the velocity of i's contact point relative to j's. Friction is compiled out when not needed.
-// `v_n_end` is the normal relative speed predicted for the end of the step (see drift()).
-template <bool Friction>
-[[gnu::always_inline]] inline ContactForce hertz_mindlin(const ContactConstants& c, double overlap, double reduced_radius,
-                                  double reduced_mass, const Vec3& n, const Vec3& v_rel,
-                                  double v_n_end, Vec3& shear, double dt) {
-  const double root = std::sqrt(reduced_radius * overlap);
-  const double s_n = 2.0 * c.modulus * root;
-  const double v_n = v_rel.dot(n);
-  const double f_n =
-      std::max((2.0 / 3.0) * s_n * overlap - c.damping * std::sqrt(s_n * reduced_mass) * v_n_end, c.normal_floor);
-  ContactForce out{f_n * n, f_n, s_n};
+// Normal, damped and floored (Eq. 3's dashpot): F_n = max(2/3 S_n delta - damping sqrt(S_n m*)
+// v_n_end, floor), at the normal relative speed predicted for the end of the step (see drift()).
+// The dashpot damping sqrt(S_n m*) is kept for the tangential damping.
+struct NormalForce {
+  double force;    // signed, positive = repulsive
+  double dashpot;  // damping sqrt(S_n m*)
+};
+[[gnu::always_inline]] inline NormalForce damped_normal(const ContactConstants& c, const HertzSpring& s,
+                                                        double overlap, double reduced_mass, double v_n_end) {
+  const double dashpot = c.damping * std::sqrt(s.stiffness * reduced_mass);
+  return {std::max((2.0 / 3.0) * s.stiffness * overlap - dashpot * v_n_end, c.normal_floor), dashpot};
+}
+
+// Tangential: Mindlin's spring S_t = 8 G* sqrt(R* delta) on the whole displacement, with its
+// dashpot and Coulomb's cap mu_s |F_n|. `spring` is the pair's history, updated in place: turned
+// into the current tangent plane at its length (the contact frame rotates), stretched by v_t dt
+// (Eq. 10), and while sliding shortened to what the capped force holds. `n` is the unit normal,
+// `v_rel` the contact points' relative velocity. Returns F_t.
+[[gnu::always_inline]] inline V3 mindlin_tangential(const ContactConstants& c, const HertzSpring& hs,
+                                                    const NormalForce& fn, const V3& n, const V3& v_rel,
+                                                    V3& spring, double dt) {
+  const V3 v_t = v_rel - dot(v_rel, n) * n;
+  const double before = dot(spring, spring);
+  V3 s = spring - dot(spring, n) * n;
+  const double after = dot(s, s);
+  const double keep = (before > 0.0 && after > 0.0) ? std::sqrt(before / after) : 1.0;
+  s = keep * s + dt * v_t;
+  const double s_t = 8.0 * c.shear_modulus * hs.root;
+  V3 f_t = (-s_t) * s - (c.shear_damping_ratio * fn.dashpot) * v_t;
+  const double cap = c.friction * std::abs(fn.force);
+  const double f_t2 = dot(f_t, f_t);
+  const bool sliding = f_t2 > cap * cap;
+  f_t = (sliding ? cap / std::sqrt(f_t2) : 1.0) * f_t;
+  spring = select(sliding, (-1.0 / s_t) * f_t, s);
+  return f_t;
+}
+
+// Rolling, EDEM type A: the moment mu_r |F_n| that, times the particle's own radius, this contact
+// adds to the particle's rolling resistance (summed per particle; the kick turns it against the
+// spin).
+[[gnu::always_inline]] inline double type_a_moment(const ContactConstants& c, const NormalForce& fn) {
+  return c.rolling * std::abs(fn.force);
+}
+
+// Rolling, LIGGGHTS' cdt (rolling_model_cdt.h): the torque mu_r F_el R along `spin`, its normal
+// (torsion) part removed after scaling, so that a spin partly about the normal meets less than the
+// full moment; the particle meets minus it. LIGGGHTS' radius and spin differ between its pair
+// (R*, omega_i - omega_j) and wall (R_i - delta/2, omega_i) models: they are the callers'. No
+// spin, no torque, by a select. F_el = 2/3 S_n delta is computed here in another order than inside
+// damped_normal on purpose: sharing that product would change how the compiler fuses F_n's
+// multiply-add there, and a pass with cdt compiled in at mu_r = 0 would no longer reproduce one
+// without it bit for bit (tests/dem/test_skips.cpp).
+[[gnu::always_inline]] inline V3 cdt_torque(const ContactConstants& c, const HertzSpring& hs, double overlap,
+                                            double radius, const V3& spin, const V3& n) {
+  const double elastic = overlap * hs.stiffness * (2.0 / 3.0);
+  const double spin2 = dot(spin, spin);
+  const double scale = spin2 > 0.0 ? c.rolling * elastic * radius / std::sqrt(spin2) : 0.0;
+  const V3 tau = scale * spin;
+  return tau - dot(tau, n) * n;
+}
+
+// ---- The law, composed. --------------------------------------------------------------------
+
+// What a contact gives particle i; the terms a pass compiles out stay zero, and the compiler drops
+// them. In the pair pass's simd loop, read its vectors member by member or pass them on by
+// reference, never copy one whole into a named V3: GCC makes a loop-body variable whose address
+// is taken a per-lane array, and a whole-object copy between two such arrays stops the loop
+// vectorising (as does building a struct of V3 from named vectors, so the geometry comes as
+// parameters). The check: -fopt-info-vec-optimized on forces.cpp reports the force loop's first
+// line in pair_kernel.hpp (`const int k = list[q]`) vectorised once per instantiation, 24 times;
+// its `#pragma omp simd` line is reported vectorised even when the loop's body is not.
+struct ContactTerms {
+  V3 force;           // normal + tangential
+  V3 tangential;      // F_t, for the friction torque at each particle's arm
+  double normal;      // signed F_n
+  double moment;      // type A's mu_r |F_n| (times R_i per particle)
+  V3 rolling_torque;  // cdt's torque; i meets minus it
+};
+
+// One contact: `n` points from the partner (or wall) into particle i, `v_rel` is the velocity of
+// i's contact point relative to the partner's, `v_n_end` the normal relative speed predicted for
+// the end of the step; `spring` is the pair's tangential history (read and updated only with
+// Friction); `spin` and `rolling_radius` are cdt's (unused else).
+template <bool Friction, Roll Rolling>
+[[gnu::always_inline]] inline ContactTerms hertz_mindlin(const ContactConstants& c, double overlap,
+                                                         double reduced_radius, double reduced_mass, const V3& n,
+                                                         const V3& v_rel, double v_n_end, V3& spring, double dt,
+                                                         const V3& spin, double rolling_radius) {
+  const HertzSpring hs = hertz_spring(c, overlap, reduced_radius);
+  const NormalForce fn = damped_normal(c, hs, overlap, reduced_mass, v_n_end);
+  // Member by member: a braced initialiser of the whole struct is a block copy from a constant,
+  // which stops the pair loop vectorising (see ContactTerms).
+  ContactTerms out;
+  out.normal = fn.force;
+  out.force = fn.force * n;
+  out.tangential = V3{0.0, 0.0, 0.0};
+  out.moment = 0.0;
+  out.rolling_torque = V3{0.0, 0.0, 0.0};
   if constexpr (Friction) {
-    const Vec3 v_t = v_rel - v_n * n;
-    // Keep the spring in the current tangent plane, at its length (the contact frame rotates).
-    const double before = shear.squaredNorm();
-    if (before > 0.0) {
-      shear -= shear.dot(n) * n;
-      const double after = shear.squaredNorm();
-      if (after > 0.0) shear *= std::sqrt(before / after);
-    }
-    shear += v_t * dt;  // Eq. 10
-    const double s_t = 8.0 * c.shear_modulus * root;
-    Vec3 f_t = -s_t * shear - (c.tangential_damping * std::sqrt(s_t * reduced_mass)) * v_t;
-    const double cap = c.friction * std::abs(f_n);
-    const double f_t2 = f_t.squaredNorm();
-    if (f_t2 > cap * cap) {
-      f_t *= cap / std::sqrt(f_t2);
-      shear = f_t / -s_t;
-    }
-    out.force += f_t;
+    out.tangential = mindlin_tangential(c, hs, fn, n, v_rel, spring, dt);
+    out.force = out.force + out.tangential;
   }
+  if constexpr (Rolling == Roll::type_a) out.moment = type_a_moment(c, fn);
+  if constexpr (Rolling == Roll::cdt) out.rolling_torque = cdt_torque(c, hs, overlap, rolling_radius, spin, n);
   return out;
 }
 

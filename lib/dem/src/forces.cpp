@@ -4,7 +4,8 @@
 // computed by blocks of rows (pair_kernel.hpp); what a pair does to its row's particle is summed
 // within the block, what it does to the partner is stored with the pair and gathered afterwards,
 // so no two threads write one particle and the sums come out in the same order for any thread
-// count (bit-identical runs).
+// count (bit-identical runs). Pairs and walls share one contact law (contact_law.hpp).
+#include "contact_law.hpp"
 #include "pair_kernel.hpp"
 #include "simulation_impl.hpp"
 #include "team_split.hpp"
@@ -19,17 +20,6 @@
 namespace scaleup::dem {
 namespace {
 
-// LIGGGHTS' cdt torque on i: mu_r F_el R* along the relative spin, its normal (torsion) part
-// removed after scaling, as rolling_model_cdt.h does (so a spin partly about the normal meets
-// less than the full moment).
-[[gnu::always_inline]] inline Vec3 cdt_torque(double mu_r, double elastic, double radius, const Vec3& spin,
-                                              const Vec3& n) {
-  const double spin2 = spin.squaredNorm();
-  if (!(spin2 > 0.0)) return Vec3::Zero();
-  const Vec3 t = (mu_r * elastic * radius / std::sqrt(spin2)) * spin;
-  return t - t.dot(n) * n;
-}
-
 struct WallOut {
   Vec3 force = Vec3::Zero();
   Vec3 torque = Vec3::Zero();
@@ -38,8 +28,9 @@ struct WallOut {
   int contacts = 0;
 };
 
-// One particle against one wall point: n points from the wall into the particle, `wall_velocity`
-// is the velocity of the wall's surface at the contact.
+// One particle against one wall point, through the pair pass's law (contact_law.hpp) with the
+// wall as an infinite, immovable partner: R* = R_i, m* = m_i. n points from the wall into the
+// particle, `wall_velocity` is the velocity of the wall's surface at the contact.
 template <bool Friction, Roll Rolling>
 [[gnu::always_inline]] inline void wall_contact(const ContactConstants& c, double overlap, const Vec3& n, const Vec3& xi,
                          const Vec3& vi, const Vec3& vi_end, const Vec3& wi, double ri, double mi,
@@ -48,14 +39,20 @@ template <bool Friction, Roll Rolling>
   const Vec3 contact = xi - arm * n;
   const Vec3 wall_velocity(-drum_speed * contact.y(), drum_speed * contact.x(), 0.0);
   const Vec3 v_rel = vi - arm * wi.cross(n) - wall_velocity;
-  const ContactForce cf = hertz_mindlin<Friction>(c, overlap, ri, mi, n, v_rel,
-                                                  (vi_end - wall_velocity).dot(n), shear, dt);
-  out.force += cf.force;
-  if constexpr (Friction) out.torque -= arm * n.cross(cf.force - cf.normal * n);
-  if constexpr (Rolling == Roll::type_a) out.rolling += c.rolling * std::abs(cf.normal) * ri;
-  // LIGGGHTS' wall cdt takes the particle's own spin, not its spin relative to the turning wall.
-  if constexpr (Rolling == Roll::cdt)
-    out.torque -= cdt_torque(c.rolling, elastic_normal_force(cf, overlap), arm, wi, n);
+  // LIGGGHTS' wall cdt takes the particle's own spin, not its spin relative to the turning wall,
+  // and R_i - delta/2 as its radius.
+  const V3 normal = v3(n);
+  V3 spring{0.0, 0.0, 0.0};
+  if constexpr (Friction) spring = v3(shear);
+  const ContactTerms terms = hertz_mindlin<Friction, Rolling>(c, overlap, ri, mi, normal, v3(v_rel),
+                                                              (vi_end - wall_velocity).dot(n), spring, dt, v3(wi), arm);
+  out.force += vec3(terms.force);
+  if constexpr (Friction) {
+    shear = vec3(spring);
+    out.torque -= arm * vec3(cross(normal, terms.tangential));
+  }
+  if constexpr (Rolling == Roll::type_a) out.rolling += terms.moment * ri;
+  if constexpr (Rolling == Roll::cdt) out.torque -= vec3(terms.rolling_torque);
   out.overlap_fraction = std::max(out.overlap_fraction, overlap / ri);
   ++out.contacts;
 }

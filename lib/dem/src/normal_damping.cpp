@@ -144,6 +144,9 @@ ContactConstants contact_constants(const Material& a, const Material& b, NormalM
   c.shear_modulus = effective_shear_modulus_pa(a, b);
   c.damping = normal_damping(b.restitution, model);
   c.tangential_damping = normal_damping(b.restitution, NormalModel::hertz_edem);
+  // The normal damping is zero only at e = 1, where the tangential one is zero too.
+  c.shear_damping_ratio = std::sqrt(4.0 * c.shear_modulus / c.modulus) *
+                          (c.damping > 0.0 ? c.tangential_damping / c.damping : 1.0);
   c.friction = b.static_friction;
   c.rolling = b.rolling_friction;
   c.normal_floor = model == NormalModel::hertz_no_tension ? 0.0 : -HUGE_VAL;

@@ -5,12 +5,14 @@
 // computes them. A row holds two or three contacts, too few to fill a vector; a block of 256 rows
 // holds several hundred. Running every listed pair through the vector loop instead, a select
 // keeping only the touching ones, cost 25 % on Table 2's plant slice, where the Verlet skin of
-// 0.4 d lists many pairs that do not touch (bench_skin). The law is hertz_mindlin's
-// (contact_law.hpp), each `if` there a select here.
+// 0.4 d lists many pairs that do not touch (bench_skin). The law is contact_law.hpp's, the wall
+// pass's too: this file only finds the contacts, gives the law each one's geometry and puts what
+// it returns on the two particles.
 #pragma once
 
 #include "contact_law.hpp"
 #include "neighbours.hpp"
+#include "v3.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,40 +22,10 @@
 
 namespace scaleup::dem {
 
-// Which rolling term the pass compiles in: type A sums a moment per particle that the kick applies
-// (it must see the whole step's spin to stop it without reversing it); cdt is a torque per contact.
-enum class Roll { none, type_a, cdt };
-
 struct PairPassTotals {
   double worst_overlap = 0.0;  // largest delta / R_min among the touching pairs
   long touching = 0;
 };
-
-// Three doubles that the vectoriser sees through: Eigen's Vec3 copies, made conditional by a
-// select, stay whole-object moves that GCC 12 will not turn into masked vector operations.
-struct V3 {
-  double x, y, z;
-};
-// Vec3 arrays as flat doubles (Eigen stores a Vector3d as three contiguous doubles), indexed so
-// that the vectoriser sees a base plus a scaled index and can gather.
-// An empty array (a term the scene compiles out keeps none) has no element to ask for its data:
-// reading through its null data() is undefined (UBSan's finding), so it gives a null pointer.
-static_assert(sizeof(Vec3) == 3 * sizeof(double));
-[[gnu::always_inline]] inline const double* flat(const std::vector<Vec3>& a) {
-  return a.empty() ? nullptr : a.data()->data();
-}
-[[gnu::always_inline]] inline double* flat(std::vector<Vec3>& a) { return a.empty() ? nullptr : a.data()->data(); }
-[[gnu::always_inline]] inline V3 load(const double* a, int i) { return {a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
-[[gnu::always_inline]] inline void store(double* a, int i, const V3& b) {
-  a[3 * i] = b.x, a[3 * i + 1] = b.y, a[3 * i + 2] = b.z;
-}
-[[gnu::always_inline]] inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-[[gnu::always_inline]] inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-[[gnu::always_inline]] inline V3 operator*(double s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
-[[gnu::always_inline]] inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-[[gnu::always_inline]] inline V3 cross(const V3& a, const V3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
 
 // One thread's scratch for a block, kept between passes so that a pass allocates nothing once it
 // has grown: which listed pairs touch and their separations x_i - x_j (by listed pair), the list
@@ -101,12 +73,9 @@ template <bool Friction, Roll Rolling, bool Periodic, bool Alike>
 PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, NeighbourList& nl, double length,
                              double dt, int lo, int hi, ContactList& contacts) {
   constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
-  // sqrt(S_t m*) = sqrt(4 G*/E*) sqrt(S_n m*): S_t / S_n = 8 G* / 2 E* at one root (Eqs. 6, 10);
-  // times the tangential damping constant over the normal one (1 for hertz_edem, exactly).
-  const double shear_damping_ratio =
-      std::sqrt(4.0 * c.shear_modulus / c.modulus) * (c.damping > 0.0 ? c.tangential_damping / c.damping : 1.0);
-  const double modulus = c.modulus, shear_modulus = c.shear_modulus, damping = c.damping;
-  const double friction = c.friction, rolling = c.rolling, normal_floor = c.normal_floor;
+  // The loop's constants as a local copy: through the reference, any of the loop's stores could
+  // alias them, and each would be read again after every store.
+  const ContactConstants law = c;
   const double* x = flat(p.x);
   const double* v = flat(p.v);
   const double* v_end = flat(p.v_end);
@@ -214,62 +183,31 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     const V3 wi = load(w, i), wj = load(w, j);
     const V3 v_rel = load(v, i) - load(v, j) - cross(a_i * wi + a_j * wj, nrm);
     const double v_n_end = dot(load(v_end, i) - load(v_end, j), nrm);
-    // Normal: Hertz spring and damping, clamped at the model's floor (contact_law.hpp).
-    const double root = std::sqrt(r_red * overlap);
-    const double s_n = 2.0 * modulus * root;
-    const double damping_n = damping * std::sqrt(s_n * m_red);
-    const double f_n = std::max((2.0 / 3.0) * s_n * overlap - damping_n * v_n_end, normal_floor);
-    V3 f = f_n * nrm;
+    V3 s{0.0, 0.0, 0.0};
+    if constexpr (Friction) s = load(shear, k);
+    // LIGGGHTS' pair cdt: the relative spin and R*.
+    const ContactTerms terms =
+        hertz_mindlin<Friction, Rolling>(law, overlap, r_red, m_red, nrm, v_rel, v_n_end, s, dt, wi - wj, r_red);
     V3 t_i{0.0, 0.0, 0.0}, t_j{0.0, 0.0, 0.0};
     if constexpr (Friction) {
-      const double v_n = dot(v_rel, nrm);
-      const V3 v_t = v_rel - v_n * nrm;
-      // The spring turned into the current tangent plane at its length, then stretched (Eq. 10).
-      V3 s = load(shear, k);
-      const double before = dot(s, s);
-      s = s - dot(s, nrm) * nrm;
-      const double after = dot(s, s);
-      const double keep = (before > 0.0 && after > 0.0) ? std::sqrt(before / after) : 1.0;
-      s = keep * s + dt * v_t;
-      const double s_t = 8.0 * shear_modulus * root;
-      V3 f_t = (-s_t) * s - (shear_damping_ratio * damping_n) * v_t;
-      // Coulomb's cap: while sliding the spring is shortened to what the capped force holds.
-      const double cap = friction * std::abs(f_n);
-      const double f_t2 = dot(f_t, f_t);
-      const bool sliding = f_t2 > cap * cap;
-      const double capped = sliding ? cap / std::sqrt(f_t2) : 1.0;
-      f_t = capped * f_t;
-      const double back = -1.0 / s_t;
-      s.x = sliding ? back * f_t.x : s.x;
-      s.y = sliding ? back * f_t.y : s.y;
-      s.z = sliding ? back * f_t.z : s.z;
       store(new_shear, q, s);
-      f = f + f_t;
-      const V3 lever = cross(nrm, f_t);
+      const V3 lever = cross(nrm, terms.tangential);
       t_i = (-a_i) * lever;
       t_j = (-a_j) * lever;
     }
     if constexpr (Rolling == Roll::cdt) {
-      // LIGGGHTS' cdt torque (forces.cpp, cdt_torque), the zero-spin case as a select.
-      const V3 spin = wi - wj;
-      const double spin2 = dot(spin, spin);
-      const double elastic = overlap * s_n * (2.0 / 3.0);  // this order: see elastic_normal_force
-      const double scale = spin2 > 0.0 ? rolling * elastic * r_red / std::sqrt(spin2) : 0.0;
-      V3 tau = scale * spin;
-      tau = tau - dot(tau, nrm) * nrm;
-      t_i = t_i - tau;
-      t_j = t_j + tau;
+      t_i = t_i - terms.rolling_torque;
+      t_j = t_j + terms.rolling_torque;
     }
-    store(own_force, q, f);
-    store(their_force, q, (-1.0) * f);
+    store(own_force, q, terms.force);
+    store(their_force, q, (-1.0) * terms.force);
     if constexpr (PairTorque) {
       store(own_torque, q, t_i);
       store(their_torque, q, t_j);
     }
     if constexpr (Rolling == Roll::type_a) {
-      const double moment = rolling * std::abs(f_n);
-      own_rolling[q] = moment * ri;
-      partner_rolling[k] = moment * rj;
+      own_rolling[q] = terms.moment * ri;
+      partner_rolling[k] = terms.moment * rj;
     }
     worst = std::max(worst, overlap / std::min(ri, rj));
   }
