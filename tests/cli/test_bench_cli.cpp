@@ -27,8 +27,9 @@ struct QuickBench {
 const QuickBench& quick_bench() {
   static const QuickBench b = [] {
     const fs::path d = fresh("bench_cli", "quick");
+    // Scale 1.5, not the default 2: a plant slice of about 115 spheres instead of 271.
     const Run r = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--replicates", "2",
-                               "--out", d.string(), "--cores", "2"});
+                               "--scale", "1.5", "--out", d.string(), "--cores", "2"});
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     return QuickBench{d, r};

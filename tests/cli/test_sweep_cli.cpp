@@ -1,4 +1,5 @@
-// `scaleup sweep froude` on the tiny lab case: four slice runs, the fit, the plot and sweep.json.
+// `scaleup sweep froude` and `sweep size` on the tiny lab case: the slice runs, the fit, the plots
+// and sweep.json.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace scaleup_sweep_cli {
@@ -17,11 +19,24 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace scaleup::testing::cli;
 
+// The tiny verify case at twice its spray rate: a sweep point sprays for 3 s whatever its speed
+// (one revolution at 20 rpm), which is all these tests of the sweep's files need.
+const std::string& fast_spray_lab() {
+  static const std::string path = [] {
+    nlohmann::json input =
+        nlohmann::json::parse(slurp(std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json"));
+    input["spray"]["flow_rate"] = "36 L/h";
+    const fs::path p = scratch_dir("sweep_cli") / "fast_spray_lab.json";
+    std::ofstream(p) << input.dump(2);
+    return p.string();
+  }();
+  return path;
+}
+
 TEST_CASE("sweep froude fits RSD at end of spray against log10(Fr)", "[sweep]") {
   const fs::path d = fresh("sweep_cli", "out");
   const std::string command =
-      command_line({"sweep", "froude", std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json",
-                    "--rpm", "5,10,20,40", "--settle", "0.3 s", "--out", d.string()}) +
+      command_line({"sweep", "froude", fast_spray_lab(), "--rpm", "5,10,20,40", "--settle", "0.3 s", "--out", d.string()}) +
       " >" + quoted(d.string() + ".out") + " 2>" + quoted(d.string() + ".err");
   const int status = std::system(command.c_str());
   INFO(slurp(d.string() + ".err"));
@@ -45,8 +60,7 @@ TEST_CASE("sweep froude fits RSD at end of spray against log10(Fr)", "[sweep]") 
 
 TEST_CASE("sweep size runs each D/d at each drum size", "[sweep]") {
   const fs::path d = fresh("sweep_cli", "size");
-  const Run r = run_scaleup({"sweep", "size", std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json",
-                             "--diameter-ratios", "12,16", "--scales", "1,1.5", "--settle", "0.3 s",
+  const Run r = run_scaleup({"sweep", "size", fast_spray_lab(), "--diameter-ratios", "12,16", "--scales", "1,1.5", "--settle", "0.3 s",
                              "--extra-revolutions", "0.5", "--out", d.string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);

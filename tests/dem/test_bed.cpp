@@ -119,16 +119,18 @@ TEST_CASE("overlapping initial positions are pushed apart or stopped, never NaN"
   CHECK_THROWS_AS(Simulation(s, two).step(1), GuardTripped);
 }
 
-// The dynamic angle of repose of a slice turning at `rpm`: settled, half a revolution to develop
-// the flow, then the mean of 20 fitted surfaces over the next half (a quarter was too short: a
-// rounding-level change of the contact loop moved the mean by degrees).
-double dynamic_angle_deg(double rpm, double rolling_friction) {
+// The dynamic angle of repose of a slice turning at `rpm` from a settled bed: half a revolution
+// to develop the flow, then the mean of 20 fitted surfaces over the next half (a quarter was too
+// short: a rounding-level change of the contact loop moved the mean by degrees).
+Scene turning_slice(double rpm, double rolling_friction) {
   Scene s = small_slice(0.3, rpm, 5e-3);
   s.drum_length_m = 0.022;
   s.particle.rolling_friction = rolling_friction;
   s.wall.rolling_friction = rolling_friction;
-  Simulation sim(s);
-  sim.settle();
+  return s;
+}
+
+double dynamic_angle_deg(Simulation& sim, double rpm) {
   const double dt = sim.time_step().time_step_s;
   const double revolution_s = 60.0 / rpm;
   sim.step(static_cast<long>(0.5 * revolution_s / dt));
@@ -150,14 +152,19 @@ TEST_CASE("a turning slice rolls at a dynamic angle that rolling friction raises
   // A coarse version of the Table 3 small slice (D = 10 cm, 5 mm spheres instead of 2.5 mm, so
   // that it runs in CI) at 25 rpm (Fr = 0.035, the rolling regime). Rolling resistance holds the
   // surface steeper (Zhou et al. 1999, Physica A 269:536, rolling friction raises the angle of
-  // repose). Measured here: 50.1 degrees with Table 1's mu_r (EDEM type A: mu_r F_n R_i against
+  // repose). Measured here: 49.6 degrees with Table 1's mu_r (EDEM type A: mu_r F_n R_i against
   // each particle's own spin, twice LIGGGHTS' cdt moment for equal spheres, hence above LIGGGHTS'
-  // 35.8 on the real slice, issue #3) and 29 without; the bound below keeps half that rise.
+  // 35.8 on the real slice, issue #3) and 29.9 without (from the same settled bed); the bound
+  // below keeps half that rise.
   // The angle's change with speed is not asserted: from 5 to 100 rpm this slice measured 48.3,
   // 47.6, 50.1, 46.4, 49.5, 51.9, 51.7 and 47.7 degrees (5, 12.7, 25, 40, 50, 60, 80, 100 rpm),
   // no trend above its avalanche noise of +-2.5 degrees at a few hundred particles.
-  const double with_rolling = dynamic_angle_deg(25.0, Material{}.rolling_friction);
-  const double without = dynamic_angle_deg(25.0, 0.0);
+  // One settled bed; the run without rolling friction starts from it too.
+  Simulation rolling(turning_slice(25.0, Material{}.rolling_friction));
+  rolling.settle();
+  Simulation sliding(turning_slice(25.0, 0.0), state_of(rolling));
+  const double with_rolling = dynamic_angle_deg(rolling, 25.0);
+  const double without = dynamic_angle_deg(sliding, 25.0);
   WARN("25 rpm: dynamic angle " << with_rolling << " degrees with rolling friction, " << without
                                 << " without");
   CHECK(with_rolling > without + 10.0);
