@@ -5,6 +5,7 @@
 //               |F_t| <= mu_s |F_n| (the spring is rescaled to the cap while sliding)
 //   rolling     tau = -mu_r |F_n| R_i omega_i / |omega_i|                  (EDEM type A)
 //               or LIGGGHTS' cdt, mu_r F_n,elastic R against the relative spin
+//               or EPSD2, a spring k_r = S_t R*^2 on the relative rotation, |M_r| <= mu_r R* |F_n|
 // This file is the law's one place: the pair pass's vector loop (pair_kernel.hpp) and the scalar
 // wall pass (forces.cpp) call the same sub-model kernels, stateless functions on plain doubles
 // and V3 (v3.hpp) with selects where a branch would stop the vectoriser. hertz_mindlin composes
@@ -64,8 +65,11 @@ double normal_damping(double restitution, NormalModel model);
 ContactConstants contact_constants(const Material& a, const Material& b, NormalModel model);
 
 // Which rolling term a pass compiles in: type A sums a moment per particle that the kick applies
-// (it must see the whole step's spin to stop it without reversing it); cdt is a torque per contact.
-enum class Roll { none, type_a, cdt };
+// (it must see the whole step's spin to stop it without reversing it); cdt and epsd2 are torques
+// per contact, epsd2's with a history (a spring per pair and wall contact).
+enum class Roll { none, type_a, cdt, epsd2 };
+// The models whose term is a torque per contact, which the passes put on the particles.
+constexpr bool rolls_by_torque(Roll r) { return r == Roll::cdt || r == Roll::epsd2; }
 
 // ---- The sub-models. -----------------------------------------------------------------------
 
@@ -142,6 +146,29 @@ struct NormalForce {
   return tau - dot(tau, n) * n;
 }
 
+// Rolling, EPSD2 (Ai, Chen, Rotter & Ooi 2011, Powder Technol. 206:269, Sec. 2.2.3; LIGGGHTS 3.8
+// rolling_model_epsd2.h): an elastic-plastic spring on the relative rotation, no dashpot (EPSD's
+// viscous term is what EPSD2 drops). `spring` is the contact's rolling torque M_r, its history:
+// incremented by k_r (spin - its normal part) dt, then held at the cap mu_r R* |F_n| while
+// fully mobilised, so that the stored torque is the capped one. The stiffness is LIGGGHTS' choice,
+// k_r = k_t R*^2 with its Hertz tangential stiffness k_t = 8 G* sqrt(R* delta) (S_t here), not the
+// paper's 2.25 k_n mu_r^2 R*^2: a deck exported with `rolling_friction epsd2` runs this same
+// spring. Like LIGGGHTS, the stored torque is not turned with the contact frame (only the
+// increment loses its normal part), and R* is the same at a wall (R_i there). i meets minus it.
+[[gnu::always_inline]] inline V3 epsd2_torque(const ContactConstants& c, const HertzSpring& hs, const NormalForce& fn,
+                                              double reduced_radius, const V3& spin, const V3& n, V3& spring,
+                                              double dt) {
+  const V3 turn = spin - dot(spin, n) * n;
+  const double k_r = 8.0 * c.shear_modulus * hs.root * reduced_radius * reduced_radius;
+  V3 m = spring + (k_r * dt) * turn;
+  const double cap = c.rolling * std::abs(fn.force) * reduced_radius;
+  const double m2 = dot(m, m);
+  const bool mobilised = m2 > cap * cap;
+  m = (mobilised ? cap / std::sqrt(m2) : 1.0) * m;
+  spring = m;
+  return m;
+}
+
 // ---- The law, composed. --------------------------------------------------------------------
 
 // What a contact gives particle i; the terms a pass compiles out stay zero, and the compiler drops
@@ -157,18 +184,20 @@ struct ContactTerms {
   V3 tangential;      // F_t, for the friction torque at each particle's arm
   double normal;      // signed F_n
   double moment;      // type A's mu_r |F_n| (times R_i per particle)
-  V3 rolling_torque;  // cdt's torque; i meets minus it
+  V3 rolling_torque;  // cdt's or epsd2's torque; i meets minus it
 };
 
 // One contact: `n` points from the partner (or wall) into particle i, `v_rel` is the velocity of
 // i's contact point relative to the partner's, `v_n_end` the normal relative speed predicted for
 // the end of the step; `spring` is the pair's tangential history (read and updated only with
-// Friction); `spin` and `rolling_radius` are cdt's (unused else).
+// Friction); `spin` is cdt's and epsd2's, `rolling_radius` cdt's (unused else); `rolling_spring`
+// is epsd2's history (read and updated only with it).
 template <bool Friction, Roll Rolling>
 [[gnu::always_inline]] inline ContactTerms hertz_mindlin(const ContactConstants& c, double overlap,
                                                          double reduced_radius, double reduced_mass, const V3& n,
                                                          const V3& v_rel, double v_n_end, V3& spring, double dt,
-                                                         const V3& spin, double rolling_radius) {
+                                                         const V3& spin, double rolling_radius,
+                                                         V3& rolling_spring) {
   const HertzSpring hs = hertz_spring(c, overlap, reduced_radius);
   const NormalForce fn = damped_normal(c, hs, overlap, reduced_mass, v_n_end);
   // Member by member: a braced initialiser of the whole struct is a block copy from a constant,
@@ -185,6 +214,8 @@ template <bool Friction, Roll Rolling>
   }
   if constexpr (Rolling == Roll::type_a) out.moment = type_a_moment(c, fn);
   if constexpr (Rolling == Roll::cdt) out.rolling_torque = cdt_torque(c, hs, overlap, rolling_radius, spin, n);
+  if constexpr (Rolling == Roll::epsd2)
+    out.rolling_torque = epsd2_torque(c, hs, fn, reduced_radius, spin, n, rolling_spring, dt);
   return out;
 }
 

@@ -34,32 +34,37 @@ struct WallOut {
 template <bool Friction, Roll Rolling>
 [[gnu::always_inline]] inline void wall_contact(const ContactConstants& c, double overlap, const Vec3& n, const Vec3& xi,
                          const Vec3& vi, const Vec3& vi_end, const Vec3& wi, double ri, double mi,
-                         double drum_speed, Vec3& shear, double dt, WallOut& out) {
+                         double drum_speed, Vec3& shear, Vec3& rolling_spring, double dt, WallOut& out) {
   const double arm = ri - 0.5 * overlap;
   const Vec3 contact = xi - arm * n;
   const Vec3 wall_velocity(-drum_speed * contact.y(), drum_speed * contact.x(), 0.0);
   const Vec3 v_rel = vi - arm * wi.cross(n) - wall_velocity;
-  // LIGGGHTS' wall cdt takes the particle's own spin, not its spin relative to the turning wall,
-  // and R_i - delta/2 as its radius.
+  // LIGGGHTS' wall cdt and epsd2 take the particle's own spin, not its spin relative to the
+  // turning wall; cdt takes R_i - delta/2 as its radius, epsd2 R* = R_i (rolling_model_epsd2.h
+  // uses the particle's radius at a wall).
   const V3 normal = v3(n);
-  V3 spring{0.0, 0.0, 0.0};
+  V3 spring{0.0, 0.0, 0.0}, m_r{0.0, 0.0, 0.0};
   if constexpr (Friction) spring = v3(shear);
+  if constexpr (Rolling == Roll::epsd2) m_r = v3(rolling_spring);
   const ContactTerms terms = hertz_mindlin<Friction, Rolling>(c, overlap, ri, mi, normal, v3(v_rel),
-                                                              (vi_end - wall_velocity).dot(n), spring, dt, v3(wi), arm);
+                                                              (vi_end - wall_velocity).dot(n), spring, dt, v3(wi), arm,
+                                                              m_r);
+  if constexpr (Rolling == Roll::epsd2) rolling_spring = vec3(m_r);
   out.force += vec3(terms.force);
   if constexpr (Friction) {
     shear = vec3(spring);
     out.torque -= arm * vec3(cross(normal, terms.tangential));
   }
   if constexpr (Rolling == Roll::type_a) out.rolling += terms.moment * ri;
-  if constexpr (Rolling == Roll::cdt) out.torque -= vec3(terms.rolling_torque);
+  if constexpr (rolls_by_torque(Rolling)) out.torque -= vec3(terms.rolling_torque);
   out.overlap_fraction = std::max(out.overlap_fraction, overlap / ri);
   ++out.contacts;
 }
 
 template <bool Friction, Roll Rolling, bool Periodic, bool EndWalls, bool Alike>
 void force_pass(Simulation::Impl& s, AfterForces after) {
-  constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
+  constexpr bool PairTorque = Friction || rolls_by_torque(Rolling);
+  constexpr bool RollingSpring = Rolling == Roll::epsd2;
   constexpr std::size_t block = 256;  // rows per block of the pair pass
   Particles& p = s.p;
   NeighbourList& nl = s.neighbours;
@@ -125,6 +130,11 @@ void force_pass(Simulation::Impl& s, AfterForces after) {
       const Vec3* row_torque = contacts.row_torque.data();
       const double* row_rolling = contacts.row_rolling.data();
       Vec3* wall_shear = s.wall_shear.data();
+      // Without epsd2 these arrays are empty: the pass hands the wall contact a dummy instead.
+      Vec3 no_spring = Vec3::Zero();
+      Vec3* wall_rolling = RollingSpring ? s.wall_rolling_spring.data() : &no_spring;
+      Vec3* end_rolling = RollingSpring ? s.end_rolling_spring.data() : &no_spring;
+      const std::size_t at = RollingSpring ? 1 : 0;  // the dummy's index is always 0
       for (std::size_t i = lo; i < hi; ++i) {
         const Vec3 xi = p.x[i], vi = p.v[i], wi = p.w[i], vi_end = p.v_end[i];
         const double ri = p.radius[i], mi = p.mass[i];
@@ -138,24 +148,29 @@ void force_pass(Simulation::Impl& s, AfterForces after) {
           const double r = std::sqrt(r2);
           const Vec3 nrm(-xi.x() / r, -xi.y() / r, 0.0);
           wall_contact<Friction, Rolling>(wc, r - inner, nrm, xi, vi, vi_end, wi, ri, mi, omega,
-                                          wall_shear[i], dt, wall);
-        } else if constexpr (Friction) {
+                                          wall_shear[i], wall_rolling[at * i], dt, wall);
+        } else {
           // Most particles are off the wall, their springs already zero: a read, not a store
           // into every line of the array each step.
-          if (wall_shear[i] != Vec3::Zero()) wall_shear[i].setZero();
+          if constexpr (Friction)
+            if (wall_shear[i] != Vec3::Zero()) wall_shear[i].setZero();
+          if constexpr (RollingSpring)
+            if (wall_rolling[i] != Vec3::Zero()) wall_rolling[i].setZero();
         }
         if constexpr (EndWalls) {
           // end_lo/end_hi are 0 and L, or -+infinity when a periodic slice runs the general path:
           // run-time values, so that the tests are really made there.
           const double low = ri - (xi.z() - end_lo), high = xi.z() + ri - end_hi;
-          if (low > 0.0)
+          if (low > 0.0) {
             wall_contact<Friction, Rolling>(wc, low, Vec3::UnitZ(), xi, vi, vi_end, wi, ri, mi, omega,
-                                            s.end_shear[i], dt, wall);
-          else if (high > 0.0)
+                                            s.end_shear[i], end_rolling[at * i], dt, wall);
+          } else if (high > 0.0) {
             wall_contact<Friction, Rolling>(wc, high, -Vec3::UnitZ(), xi, vi, vi_end, wi, ri, mi, omega,
-                                            s.end_shear[i], dt, wall);
-          else if constexpr (Friction)
-            s.end_shear[i].setZero();
+                                            s.end_shear[i], end_rolling[at * i], dt, wall);
+          } else {
+            if constexpr (Friction) s.end_shear[i].setZero();
+            if constexpr (RollingSpring) end_rolling[i].setZero();
+          }
         }
         walls_touching += wall.contacts;
         worst = std::max(worst, wall.overlap_fraction);
@@ -226,6 +241,7 @@ void with_roll(Roll r, F&& f) {
     case Roll::none: return f(std::integral_constant<Roll, Roll::none>{});
     case Roll::type_a: return f(std::integral_constant<Roll, Roll::type_a>{});
     case Roll::cdt: return f(std::integral_constant<Roll, Roll::cdt>{});
+    case Roll::epsd2: return f(std::integral_constant<Roll, Roll::epsd2>{});
   }
 }
 
@@ -238,7 +254,9 @@ void Simulation::Impl::compute_forces(AfterForces after) {
   const bool friction = !skip.friction || particle_contact.friction > 0.0 || wall_contact.friction > 0.0;
   Roll roll = Roll::none;
   if (!skip.rolling || particle_contact.rolling > 0.0 || wall_contact.rolling > 0.0)
-    roll = scene.rolling_model == RollingModel::cdt ? Roll::cdt : Roll::type_a;
+    roll = scene.rolling_model == RollingModel::cdt     ? Roll::cdt
+           : scene.rolling_model == RollingModel::epsd2 ? Roll::epsd2
+                                                        : Roll::type_a;
   const bool periodic = domain.periodic;
   const bool end_walls = !periodic || !skip.end_walls;
   const bool alike = all_alike(p);

@@ -118,6 +118,7 @@ void NeighbourList::rebuild(Particles& p) {
   old_start_.swap(row_start);
   old_partner_.swap(partner);
   old_shear_.swap(shear);
+  old_rolling_spring_.swap(rolling_spring);
   old_touching_.swap(touching);
 
   const double skin = skin_m_;
@@ -231,6 +232,7 @@ void NeighbourList::rebuild(Particles& p) {
         while (o < oe && old_partner_[o] < partner[a]) ++o;
         if (o < oe && old_partner_[o] == partner[a]) {
           shear[a] = old_shear_[o];
+          rolling_spring[a] = old_rolling_spring_[o];
           touching[a] = old_touching_[o];
         }
       }
@@ -270,7 +272,7 @@ void NeighbourList::renumber(const std::vector<int>& order) {
     if (touching[k]) ++start[renamed(k).first + 1];
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
   std::vector<int> fill(start.begin(), start.end() - 1), new_partner(start[n]);
-  std::vector<Vec3> new_shear(start[n]);
+  std::vector<Vec3> new_shear(start[n]), new_rolling_spring(start[n]);
   std::vector<std::uint8_t> new_touching(start[n]);
   for (std::size_t k = 0; k < npairs; ++k) {
     if (!touching[k]) continue;
@@ -278,18 +280,23 @@ void NeighbourList::renumber(const std::vector<int>& order) {
     const int a = fill[i]++;
     new_partner[a] = j;
     // The spring is the displacement of i relative to j: seen from the other side it flips.
-    new_shear[a] = i == new_index[row[k]] ? shear[k] : Vec3(-shear[k]);
+    // So does the rolling torque, M_r of (omega_i - omega_j).
+    const bool same_side = i == new_index[row[k]];
+    new_shear[a] = same_side ? shear[k] : Vec3(-shear[k]);
+    new_rolling_spring[a] = same_side ? rolling_spring[k] : Vec3(-rolling_spring[k]);
     new_touching[a] = touching[k];
   }
   // Rows sorted by partner, as rebuild's merge expects.
   for (std::size_t i = 0; i < n; ++i)
     sort_row(new_partner.data(), start[i], start[i + 1], [&](std::size_t c) {
       std::swap(new_shear[c - 1], new_shear[c]);
+      std::swap(new_rolling_spring[c - 1], new_rolling_spring[c]);
       std::swap(new_touching[c - 1], new_touching[c]);
     });
   row_start.swap(start);
   partner.swap(new_partner);
   shear.swap(new_shear);
+  rolling_spring.swap(new_rolling_spring);
   touching.swap(new_touching);
 }
 

@@ -52,6 +52,9 @@ class NeighbourList {
   std::vector<int> partner;
   std::vector<std::int8_t> image;  // z shift of j in units of L (periodic slice), -1, 0 or 1
   std::vector<Vec3> shear;         // tangential spring displacement of the pair (Eq. 10)
+  // EPSD2's rolling spring torque M_r of the pair (contact_law.hpp epsd2_torque), i's partner
+  // meets +M_r; zero unless the scene rolls by epsd2.
+  std::vector<Vec3> rolling_spring;
   std::vector<std::uint8_t> touching;
   // What the pair does to its partner j, stored at the pair and gathered after the pair pass
   // (forces.cpp); pairs not in contact hold zeros. Stored at the pair, each thread writes only its
@@ -78,7 +81,8 @@ class NeighbourList {
   template <class N, class F> static void each_pair_array(N& nl, F&& fn) {
     fn(nl.row, PairRole::list); fn(nl.partner, PairRole::list); fn(nl.image, PairRole::list);
     fn(nl.in_pair, PairRole::list);
-    fn(nl.shear, PairRole::history); fn(nl.touching, PairRole::history);
+    fn(nl.shear, PairRole::history); fn(nl.rolling_spring, PairRole::history);
+    fn(nl.touching, PairRole::history);
     fn(nl.partner_force, PairRole::output); fn(nl.partner_torque, PairRole::output);
     fn(nl.partner_rolling, PairRole::output);
   }
@@ -98,7 +102,7 @@ class NeighbourList {
   int threads_ = 1;
   // Last build's rows, kept to carry the contact history into the new ones.
   std::vector<int> old_start_, old_partner_;
-  std::vector<Vec3> old_shear_;
+  std::vector<Vec3> old_shear_, old_rolling_spring_;
   std::vector<std::uint8_t> old_touching_;
 };
 

@@ -38,7 +38,7 @@ struct ContactList {
   std::vector<double> dx, dy, dz;
   std::vector<int> pair, pair_i, pair_j;
   std::vector<double> sep_x, sep_y, sep_z;
-  std::vector<Vec3> own_force, own_torque, their_force, their_torque, new_shear;
+  std::vector<Vec3> own_force, own_torque, their_force, their_torque, new_shear, new_rolling_spring;
   std::vector<double> own_rolling;
   std::vector<Vec3> row_force, row_torque;
   std::vector<double> row_rolling;
@@ -54,6 +54,7 @@ struct ContactList {
       their_force.resize(pairs);
       their_torque.resize(pairs);
       new_shear.resize(pairs);
+      new_rolling_spring.resize(pairs);
       own_rolling.resize(pairs);
     }
     if (row_force.size() < static_cast<std::size_t>(rows)) {
@@ -67,12 +68,13 @@ struct ContactList {
 // The pairs of rows lo .. hi-1: what they do to each row's particle into contacts.row_force,
 // row_torque and row_rolling (index i - lo), summed in pair order; what they do to the partner
 // into nl.partner_*, zero for pairs not in contact (zeroed when the rebuild makes them, and when
-// a contact ends). Updates shear and touching. Alike: every particle has particle 0's radius
+// a contact ends). Updates shear, rolling_spring (epsd2) and touching. Alike: every particle has particle 0's radius
 // and mass (a dry bed of one size), so the loops take them from registers, not by gathers.
 template <bool Friction, Roll Rolling, bool Periodic, bool Alike>
 PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, NeighbourList& nl, double length,
                              double dt, int lo, int hi, ContactList& contacts) {
-  constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
+  constexpr bool PairTorque = Friction || rolls_by_torque(Rolling);
+  constexpr bool RollingSpring = Rolling == Roll::epsd2;
   // The loop's constants as a local copy: through the reference, any of the loop's stores could
   // alias them, and each would be read again after every store.
   const ContactConstants law = c;
@@ -91,6 +93,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   const std::int8_t* image = nl.image.data();
   std::uint8_t* touching = nl.touching.data();
   double* shear = flat(nl.shear);
+  double* rolling_spring = flat(nl.rolling_spring);
   double* partner_force = flat(nl.partner_force);
   double* partner_torque = flat(nl.partner_torque);
   double* partner_rolling = nl.partner_rolling.data();
@@ -109,6 +112,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   // A contact that ended forgets its history and what it gave its partner.
   const auto forget = [&](int k) {
     for (double* a : {shear, partner_force, partner_torque}) store(a, k, V3{0.0, 0.0, 0.0});
+    if constexpr (RollingSpring) store(rolling_spring, k, V3{0.0, 0.0, 0.0});
     partner_rolling[k] = 0.0;
   };
   double *dx = contacts.dx.data(), *dy = contacts.dy.data(), *dz = contacts.dz.data();
@@ -164,6 +168,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   double* their_force = flat(contacts.their_force);
   double* their_torque = flat(contacts.their_torque);
   double* new_shear = flat(contacts.new_shear);
+  double* new_rolling_spring = flat(contacts.new_rolling_spring);
   double* own_rolling = contacts.own_rolling.data();
 
 #pragma omp simd reduction(max : worst)
@@ -185,9 +190,12 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     const double v_n_end = dot(load(v_end, i) - load(v_end, j), nrm);
     V3 s{0.0, 0.0, 0.0};
     if constexpr (Friction) s = load(shear, k);
-    // LIGGGHTS' pair cdt: the relative spin and R*.
-    const ContactTerms terms =
-        hertz_mindlin<Friction, Rolling>(law, overlap, r_red, m_red, nrm, v_rel, v_n_end, s, dt, wi - wj, r_red);
+    V3 m_r{0.0, 0.0, 0.0};
+    if constexpr (RollingSpring) m_r = load(rolling_spring, k);
+    // LIGGGHTS' pair cdt and epsd2: the relative spin and R*.
+    const ContactTerms terms = hertz_mindlin<Friction, Rolling>(law, overlap, r_red, m_red, nrm, v_rel, v_n_end, s,
+                                                                dt, wi - wj, r_red, m_r);
+    if constexpr (RollingSpring) store(new_rolling_spring, q, m_r);
     V3 t_i{0.0, 0.0, 0.0}, t_j{0.0, 0.0, 0.0};
     if constexpr (Friction) {
       store(new_shear, q, s);
@@ -195,7 +203,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
       t_i = (-a_i) * lever;
       t_j = (-a_j) * lever;
     }
-    if constexpr (Rolling == Roll::cdt) {
+    if constexpr (rolls_by_torque(Rolling)) {
       t_i = t_i - terms.rolling_torque;
       t_j = t_j + terms.rolling_torque;
     }
@@ -224,6 +232,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     nl.partner_force[k] = contacts.their_force[q];
     if constexpr (PairTorque) nl.partner_torque[k] = contacts.their_torque[q];
     if constexpr (Friction) nl.shear[k] = contacts.new_shear[q];
+    if constexpr (RollingSpring) nl.rolling_spring[k] = contacts.new_rolling_spring[q];
     contacts.row_force[r] += contacts.own_force[q];
     if constexpr (PairTorque) contacts.row_torque[r] += contacts.own_torque[q];
     if constexpr (Rolling == Roll::type_a) contacts.row_rolling[r] += contacts.own_rolling[q];

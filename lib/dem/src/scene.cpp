@@ -244,7 +244,8 @@ Scene read_scene(const nlohmann::json& scene_json) {
   const std::string rolling = in.optional_text("rolling_model").value_or("epsd_type_a");
   if (rolling == "epsd_type_a") s.rolling_model = RollingModel::epsd_type_a;
   else if (rolling == "cdt") s.rolling_model = RollingModel::cdt;
-  else in.fail("rolling_model", "expected \"epsd_type_a\" or \"cdt\"");
+  else if (rolling == "epsd2") s.rolling_model = RollingModel::epsd2;
+  else in.fail("rolling_model", "expected \"epsd_type_a\", \"cdt\" or \"epsd2\"");
   const std::string normal = in.optional_text("normal_model").value_or("hertz_edem");
   if (normal == "hertz_edem") s.normal_model = NormalModel::hertz_edem;
   else if (normal == "hertz_no_tension") s.normal_model = NormalModel::hertz_no_tension;

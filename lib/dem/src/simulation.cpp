@@ -64,7 +64,12 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
     p.set_mass(i, s.particle.density_kg_per_m3 * volume);
   }
   wall_shear.assign(n, Vec3::Zero());
-  if (!domain.periodic || !s.skip.end_walls) end_shear.assign(n, Vec3::Zero());
+  const bool end_walls = !domain.periodic || !s.skip.end_walls;
+  if (end_walls) end_shear.assign(n, Vec3::Zero());
+  if (s.rolling_model == RollingModel::epsd2) {
+    wall_rolling_spring.assign(n, Vec3::Zero());
+    if (end_walls) end_rolling_spring.assign(n, Vec3::Zero());
+  }
   thread_count = std::max(1, omp_get_max_threads());
   neighbours.set_threads(thread_count);
   setup_liquid();

@@ -38,6 +38,9 @@ struct Simulation::Impl {
   // Wall contact history, one spring per particle and wall (a particle touches at most one end).
   std::vector<Vec3> wall_shear;
   std::vector<Vec3> end_shear;
+  // EPSD2's rolling spring torque at the drum wall and at an end wall (empty unless epsd2).
+  std::vector<Vec3> wall_rolling_spring;
+  std::vector<Vec3> end_rolling_spring;
 
   // Liquid (liquid.cpp, spray.cpp); all empty without a liquid model.
   std::vector<double> liquid;        // kg held by each particle
@@ -53,6 +56,7 @@ struct Simulation::Impl {
   template <class S, class F> static void each_particle_array(S& s, F&& fn) {
     Particles::each_array(s.p, fn);
     fn(s.wall_shear, Sized::always); fn(s.end_shear, Sized::when_used);
+    fn(s.wall_rolling_spring, Sized::when_used); fn(s.end_rolling_spring, Sized::when_used);
     fn(s.liquid, Sized::when_used); fn(s.dry_mass, Sized::when_used);
     fn(s.capacity, Sized::when_used);
   }

@@ -39,7 +39,11 @@ enum class AxialBoundary { periodic, walls };
 // (LIGGGHTS 3.8 rolling_friction cdt, for side-by-side runs): tau_i = -mu_r F_n,elastic R*
 // (omega_i - omega_j)_perp / |omega_i - omega_j|, equal and opposite on the pair, the part along
 // the normal (torsion) removed; at a wall omega_j = 0 and R* = R_i - delta/2, as LIGGGHTS does.
-enum class RollingModel { epsd_type_a, cdt };
+// epsd2 (Ai et al. 2011, LIGGGHTS 3.8 rolling_friction epsd2): an elastic-plastic spring per
+// contact, M_r += k_r (omega_i - omega_j)_perp dt with k_r = 8 G* sqrt(R* delta) R*^2 (LIGGGHTS'
+// k_t R*^2), held at |M_r| <= mu_r R* |F_n|, no damping; tau_i = -M_r, tau_j = +M_r; at a wall
+// omega_j = 0 and R* = R_i, as LIGGGHTS' epsd2 does.
+enum class RollingModel { epsd_type_a, cdt, epsd2 };
 
 // Normal force. hertz_edem (EDEM's form, the paper's Eqs. 2-3): Hertz spring and damping
 // -2 sqrt(5/6) beta sqrt(S_n m*) v_n, not clamped, so it pulls while the spheres part and the
@@ -357,9 +361,11 @@ class Simulation {
 // instead of being called damaged. Defined in checkpoint_header.cpp, which needs nothing but the
 // standard library and InputError (a fuzzer compiles it alone). Format 8 stores the arrays in
 // the order of their declarations (each_particle_array, each_pair_array) and no scratch arrays.
+// Format 9 adds the pairs' EPSD2 rolling springs, an array every pair list has (zeros unless the
+// scene rolls by epsd2), so a format 8 file's pair arrays would be misread.
 
 struct CheckpointHeader {
-  static constexpr std::uint32_t current_format = 8;
+  static constexpr std::uint32_t current_format = 9;
   std::uint32_t format = 0;
   std::size_t header_size = 0;      // bytes before the payload
   std::uint64_t payload_size = 0;
