@@ -48,12 +48,14 @@ void run_export_liggghts(const ExportOptions& o) {
     throw InputError("--bench-steps = " + std::to_string(o.bench_steps) +
                      ": must be >= 0 and at most 1e12");
   deck.bench_steps = o.bench_steps;
-  const bool cdt = scene.rolling_model == dem::RollingModel::cdt;
-  if (cdt && o.rolling == "torque")
-    throw InputError("--rolling = torque: the scene's rolling_model is cdt, LIGGGHTS' own model, "
-                     "so its mu_r is written unchanged; leave --rolling out");
+  // cdt and epsd2 are LIGGGHTS' own models: the deck runs the scene's, mu_r unchanged.
+  const bool own = scene.rolling_model != dem::RollingModel::epsd_type_a;
+  if (own && o.rolling == "torque")
+    throw InputError(std::string("--rolling = torque: the scene's rolling_model is ") +
+                     (scene.rolling_model == dem::RollingModel::cdt ? "cdt" : "epsd2") +
+                     ", LIGGGHTS' own model, so its mu_r is written unchanged; leave --rolling out");
   if (o.rolling.empty())
-    deck.rolling = cdt ? RollingTransfer::coefficient : RollingTransfer::torque;
+    deck.rolling = own ? RollingTransfer::coefficient : RollingTransfer::torque;
   else if (o.rolling == "torque")
     deck.rolling = RollingTransfer::torque;
   else if (o.rolling == "coefficient")
@@ -120,7 +122,7 @@ void add_export_command(CLI::App& app) {
          "particle-particle rolling coefficient of a type A scene: \"torque\" (default) writes 2 x "
          "mu_r so that cdt's torque, which uses R_i R_j / (R_i + R_j), equals type A's mu_r F_n "
          "R_i for equal spheres; \"coefficient\" writes mu_r as given (always, for a scene with "
-         "rolling_model cdt)")
+         "rolling_model cdt or epsd2)")
       ->type_name("HOW");
   cmd->callback([options] { run_export_liggghts(*options); });
 }

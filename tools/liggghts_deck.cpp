@@ -82,11 +82,20 @@ constexpr const char* differences = R"(#
 #   mu_r F_n,elastic R_i R_j / (R_i + R_j) along omega_i - omega_j (none between particles that
 #   spin alike), where type A (scaleup's default) is mu_r |F_n| R_i along omega_i, never reversing
 #   a spin within a step. At the wall both use R_i and omega_i.
+# - Rolling, epsd2 scenes: the same elastic-plastic spring on both sides (k_r = k_t R*^2, capped
+#   at mu_r R* |F_n|, no damping), its torque kept per contact as LIGGGHTS keeps it.
 )";
 
+// LIGGGHTS' model for the scene's: its own where scaleup runs it, else cdt for type A.
+const char* liggghts_rolling(const dem::Scene& s) {
+  return s.rolling_model == dem::RollingModel::epsd2 ? "epsd2" : "cdt";
+}
+bool same_rolling_model(const dem::Scene& s) { return s.rolling_model != dem::RollingModel::epsd_type_a; }
+
 std::string rolling_note(const dem::Scene& s, RollingTransfer how) {
-  if (s.rolling_model == dem::RollingModel::cdt)
-    return "#   This scene has rolling_model cdt: scaleup runs this same model, mu_r as given.\n";
+  if (same_rolling_model(s))
+    return std::string("#   This scene has rolling_model ") + liggghts_rolling(s) +
+           ": scaleup runs this same model, mu_r as given.\n";
   return how == RollingTransfer::torque
              ? "#   Particle-particle coefficient below: 2 mu_r, the torque of type A for equal "
                "spheres.\n"
@@ -107,7 +116,7 @@ void facet(std::string& stl, const Vertex& a, const Vertex& b, const Vertex& c, 
 
 // The particle-particle rolling coefficient for LIGGGHTS (see RollingTransfer).
 double rolling_pp(const dem::Scene& s, RollingTransfer how) {
-  const bool doubled = how == RollingTransfer::torque && s.rolling_model != dem::RollingModel::cdt;
+  const bool doubled = how == RollingTransfer::torque && !same_rolling_model(s);
   return doubled ? 2.0 * s.particle.rolling_friction
                                         : s.particle.rolling_friction;
 }
@@ -310,8 +319,8 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   deck += "\n";
   materials(deck, s, o.rolling);
   deck += "\n";
-  add(deck, "pair_style gran model hertz tangential history rolling_friction cdt",
-      "Hertz-Mindlin no-slip (EDEM form), cdt rolling: see header");
+  add(deck, std::string("pair_style gran model hertz tangential history rolling_friction ") + liggghts_rolling(s),
+      std::string("Hertz-Mindlin no-slip (EDEM form), ") + liggghts_rolling(s) + " rolling: see header");
   add(deck, "pair_coeff * *");
   add(deck, deck_printf("timestep %.10g", dt),
       s.time_step_s ? "time_step.seconds"
@@ -324,8 +333,8 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
       mesh.end_caps ? "the drum: cylinder and end walls, wall material"
                     : "the drum cylinder, wall material");
   add(deck,
-      "fix walls all wall/gran model hertz tangential history rolling_friction cdt mesh n_meshes 1 "
-      "meshes drum");
+      std::string("fix walls all wall/gran model hertz tangential history rolling_friction ") +
+          liggghts_rolling(s) + " mesh n_meshes 1 meshes drum");
   deck += "\n";
   insertion(deck, s, mesh, count);
   add(deck, "fix integr all nve/sphere", "velocity Verlet, as scaleup");
