@@ -356,4 +356,23 @@ TEST_CASE("export liggghts: a cdt scene keeps its mu_r; --rolling torque is refu
   CHECK_THAT(refused.err, Catch::Contains("--rolling"));
 }
 
+TEST_CASE("export liggghts: an epsd2 scene writes rolling_friction epsd2 and keeps its mu_r",
+          "[export][epsd2]") {
+  nlohmann::json scene = nlohmann::json::parse(slurp(slice));
+  scene["rolling_model"] = "epsd2";
+  const double mu_r = scene["material"]["rolling_friction"].get<double>();
+  const fs::path dir = scratch_dir() / "epsd2";
+  const Run r = run_scaleup({"export", "liggghts", write_scene("epsd2.json", scene).string(), "--out",
+                             dir.string()});
+  REQUIRE(r.exit_code == 0);
+  const std::string deck = slurp(dir / "in.drum");
+  // Pairs and walls both run LIGGGHTS' epsd2, none cdt.
+  CHECK_THAT(deck, Catch::Contains("pair_style gran model hertz tangential history rolling_friction epsd2"));
+  CHECK_THAT(deck, Catch::Contains("wall/gran model hertz tangential history rolling_friction epsd2"));
+  CHECK_THAT(deck, !Catch::Contains("rolling_friction cdt"));
+  CHECK(numbers_after(deck, "fix m_coefficientRollingFriction all property/global "
+                            "coefficientRollingFriction peratomtypepair 2") ==
+        std::vector<double>{mu_r, mu_r, mu_r, mu_r});
+}
+
 }  // namespace scaleup_export_cli

@@ -159,7 +159,11 @@ struct NormalForce {
                                               double reduced_radius, const V3& spin, const V3& n, V3& spring,
                                               double dt) {
   const V3 turn = spin - dot(spin, n) * n;
-  const double k_r = 8.0 * c.shear_modulus * hs.root * reduced_radius * reduced_radius;
+  // k_r = S_t R*^2 in another order than S_t inside mindlin_tangential on purpose: sharing that
+  // product gives it a second use, and GCC no longer fuses it into F_t's multiply-add, so that a
+  // pass with epsd2 compiled in at mu_r = 0 would not reproduce one without it bit for bit
+  // (tests/dem/test_skips.cpp; as cdt_torque's F_el).
+  const double k_r = hs.root * (reduced_radius * reduced_radius) * c.shear_modulus * 8.0;
   V3 m = spring + (k_r * dt) * turn;
   const double cap = c.rolling * std::abs(fn.force) * reduced_radius;
   const double m2 = dot(m, m);
