@@ -85,7 +85,7 @@ TEST_CASE("checkpoint header: written, read back, and every damage named", "[dem
   CHECK(header_refusal(file.substr(0, 25)) == "x.sim: truncated at byte 25 of its header");
   // The format 6 files of earlier builds began with the same text: named by their format.
   CHECK(header_refusal(std::string("scaleup-checkpoint-6\0rest", 25)) ==
-        "x.sim: checkpoint format 6, this build reads 8 (written by another version of scaleup)");
+        "x.sim: checkpoint format 6, this build reads 9 (written by another version of scaleup)");
   CHECK_THAT(header_refusal("scaleup-checkpoint-x"), Catch::Contains("no format number"));
   CHECK(header_refusal(file.substr(0, file.size() - 3)) ==
         "x.sim: truncated at byte " + std::to_string(file.size() - 3) + " of " +
@@ -131,7 +131,7 @@ TEST_CASE("a damaged, truncated or foreign checkpoint is refused naming the file
     bad[19] = '5';
     write(path, bad);
     CHECK_THAT(refusal(scene, path), Catch::StartsWith(path + ": checkpoint format 5, this "
-                                                              "build reads 8"));
+                                                              "build reads 9"));
   }
   SECTION("not a checkpoint at all, or not a file") {
     write(path, "{\"simulation\": 1}");
