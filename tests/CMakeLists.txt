@@ -5,10 +5,10 @@ target_link_libraries(catch_main PUBLIC Catch2::Catch2)
 target_compile_options(catch_main PRIVATE ${scaleup_cold_code_options})
 
 # A test that hangs fails. The sanitized DEM runs 10-12x slower than Release (ASan keeps GCC
-# from vectorising the contact loops): the longest test takes 20 s in Release and 215 s there.
+# from vectorising the contact loops): the longest test takes 10 s in Release and 82 s there.
 set(test_timeout_s 300)
 if(SCALEUP_SANITIZE)
-  set(test_timeout_s 1500)
+  set(test_timeout_s 600)
 endif()
 
 # One test binary per library (tests mirror lib/ and tools/); each folder's *.cpp go into it.
