@@ -5,6 +5,9 @@
 #include "scaleup/dem.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace scaleup::dem::testing {
@@ -115,6 +118,34 @@ inline Scene sprayed_rolling_bed(bool sort = true) {
   s.spray = spray;
   s.sort_in_space = sort;
   return s;
+}
+
+// A run checkpointed mid-way and its continuation from the checkpoint: the settled scene stepped
+// 2000 steps, saved to `path`, stepped 3000 more; and a run loaded from `path` stepped as far.
+struct ResumedRun {
+  Simulation straight, resumed;
+};
+inline ResumedRun straight_and_resumed(const Scene& s, const std::string& path) {
+  Simulation straight(s);
+  straight.settle();
+  straight.step(2000);
+  straight.save_checkpoint(path);
+  straight.step(3000);
+  Simulation resumed = Simulation::load_checkpoint(s, path);
+  resumed.step(3000);
+  std::remove(path.c_str());
+  return {std::move(straight), std::move(resumed)};
+}
+
+// The two runs' states equal to the bit: time, positions, velocities, spins and liquid.
+inline bool same_state(const Simulation& a, const Simulation& b) {
+  if (a.size() != b.size() || a.time_s() != b.time_s()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a.positions()[i] != b.positions()[i] || a.velocities()[i] != b.velocities()[i] ||
+        a.angular_velocities()[i] != b.angular_velocities()[i] ||
+        (!a.liquid_kg().empty() && a.liquid_kg()[i] != b.liquid_kg()[i]))
+      return false;
+  return true;
 }
 
 }  // namespace scaleup::dem::testing

@@ -101,24 +101,10 @@ TEST_CASE("a run resumed from a checkpoint continues bit for bit", "[dem][checkp
   spray.flow_rate_m3_per_s = 1e-5;
   spray.nozzles = {Nozzle{0.01, 0.0, 0.02}};
   s.spray = spray;
-  Simulation straight(s);
-  straight.settle();
-  straight.step(2000);
-  const std::string path = "checkpoint_test.bin";
-  straight.save_checkpoint(path);
-  straight.step(3000);
-  Simulation resumed = Simulation::load_checkpoint(s, path);
-  resumed.step(3000);
-  REQUIRE(resumed.size() == straight.size());
-  bool identical = resumed.time_s() == straight.time_s();
-  for (std::size_t i = 0; i < straight.size(); ++i)
-    identical = identical && resumed.positions()[i] == straight.positions()[i] &&
-                resumed.velocities()[i] == straight.velocities()[i] &&
-                resumed.liquid_kg()[i] == straight.liquid_kg()[i];
-  CHECK(identical);
-  CHECK(resumed.droplets_cast() == straight.droplets_cast());
-  CHECK(straight.droplets_cast() > 0);
-  std::remove(path.c_str());
+  const ResumedRun run = straight_and_resumed(s, "checkpoint_test.bin");
+  CHECK(same_state(run.resumed, run.straight));
+  CHECK(run.resumed.droplets_cast() == run.straight.droplets_cast());
+  CHECK(run.straight.droplets_cast() > 0);
 }
 
 TEST_CASE("a run of steps in one call is bit-identical to the same steps one at a time",

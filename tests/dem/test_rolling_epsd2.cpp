@@ -201,22 +201,8 @@ TEST_CASE("a run with epsd2 resumed from a checkpoint mid-contact continues bit 
   s.wall.rolling_friction = 0.1;
   s.rolling_model = RollingModel::epsd2;
   s.settle_max_s = 0.2;
-  Simulation straight(s);
-  straight.settle();
-  straight.step(2000);
-  const std::string path = "checkpoint_epsd2_test.bin";
-  straight.save_checkpoint(path);
-  straight.step(3000);
-  Simulation resumed = Simulation::load_checkpoint(s, path);
-  resumed.step(3000);
-  REQUIRE(resumed.size() == straight.size());
-  bool identical = resumed.time_s() == straight.time_s();
-  for (std::size_t i = 0; i < straight.size(); ++i)
-    identical = identical && resumed.positions()[i] == straight.positions()[i] &&
-                resumed.velocities()[i] == straight.velocities()[i] &&
-                resumed.angular_velocities()[i] == straight.angular_velocities()[i];
-  CHECK(identical);
-  std::remove(path.c_str());
+  const ResumedRun run = straight_and_resumed(s, "checkpoint_epsd2_test.bin");
+  CHECK(same_state(run.resumed, run.straight));
 }
 
 TEST_CASE("scene key rolling_model accepts epsd2", "[dem][rolling][scene][epsd2]") {
