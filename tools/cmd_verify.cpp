@@ -6,6 +6,7 @@
 #include "output_files.hpp"
 #include "scene_builder.hpp"
 #include "simulate_run_state.hpp"
+#include "verdict_options.hpp"
 #include "verify_report.hpp"
 #include "verify_runs.hpp"
 
@@ -29,6 +30,7 @@ using nlohmann::json;
 struct VerifyOptions {
   std::string input_file, out_dir, resume_dir, tolerance = "2%", checkpoint_every = "5 min";
   FidelityOptions fidelity;
+  rsd::VerdictOptions verdict;
   std::optional<double> scale;
   std::string diameter, length;
   int replicates = 1, cores = 0;
@@ -40,7 +42,8 @@ json options_json(const VerifyOptions& o) {
   return {{"input_file", o.input_file}, {"tolerance", o.tolerance},
           {"checkpoint_every", o.checkpoint_every}, {"fidelity", to_json(o.fidelity)},
           {"scale", o.scale ? json(*o.scale) : json()}, {"diameter", o.diameter},
-          {"length", o.length}, {"replicates", o.replicates}, {"seed", o.seed}};
+          {"length", o.length}, {"replicates", o.replicates}, {"seed", o.seed},
+          {"verdict", to_json(o.verdict)}};
 }
 
 // invocation.json is a file in the user's folder by the time it is read back: each field is
@@ -104,6 +107,7 @@ VerifyOptions options_from(const json& j, const VerifyOptions& given, const std:
   o.length = saved.text("length");
   o.replicates = static_cast<int>(saved.integer("replicates", INT_MIN, INT_MAX));
   o.seed = static_cast<long>(saved.integer("seed", LONG_MIN, LONG_MAX));
+  o.verdict = verdict_options_from(saved.at("verdict"), file);
   return o;
 }
 
@@ -259,7 +263,7 @@ void run_verify(VerifyOptions o) {
   for (std::size_t j = 0; j < results.size(); ++j)
     scales[j / o.replicates].runs.push_back(std::move(results[j]));
 
-  json report = analyse_scales(scales);
+  json report = analyse_scales(scales, o.verdict);
   report["inputs"] = {{"input_file", o.input_file}, {"mode", sc.mode},
                       {"options", options_json(o)}, {"input", input}};
   report["design"] = sc.design;
@@ -322,6 +326,7 @@ void add_verify_command(CLI::App& app) {
   quantity_in(cmd->add_option("--tolerance", o->tolerance,
                               "group tolerance of a proposal (default 2%)"),
               Dimension::dimensionless, tolerance_limits);
+  add_verdict_options(cmd, o->verdict);
   whole_in(cmd->add_option("--cores", o->cores, "cores to use (default: all)"), 1, max_cores);
   quantity_in(cmd->add_option("--checkpoint-every", o->checkpoint_every,
                               "wall time (default \"5 min\")"),

@@ -24,6 +24,15 @@ std::string shown(const json& x, const char* f = "%.3g") {
   return x.is_number() ? fmt(f, x.get<double>()) : std::string("-");
 }
 
+std::string fmt_row(const std::string& name, const std::string& lab, const std::string& plant,
+                    const std::string& difference, const std::string& tolerance,
+                    const std::string& outcome) {
+  char b[256];
+  std::snprintf(b, sizeof b, "  %-26s %10s %10s %11s %10s  %s\n", name.c_str(), lab.c_str(),
+                plant.c_str(), difference.c_str(), tolerance.c_str(), outcome.c_str());
+  return b;
+}
+
 json mean_of(const std::vector<json>& values) {
   double sum = 0;
   int n = 0;
@@ -32,13 +41,69 @@ json mean_of(const std::vector<json>& values) {
   return n > 0 ? json(sum / n) : json();
 }
 
+rsd::ScaleReplicates replicates_of(const ScaleRuns& s) {
+  rsd::ScaleReplicates r;
+  for (const RunResult& run : s.runs) {
+    r.runs.push_back(run.liquid.all);
+    const json end = run.summary.value("spray_end_revolutions", json());
+    r.spray_end_revolutions.push_back(end.is_number() ? std::optional(end.get<double>())
+                                                      : std::nullopt);
+  }
+  return r;
+}
+
+json optional_number(const std::optional<double>& x) { return x ? json(*x) : json(); }
+
+json verdict_json(const rsd::ScaleUpVerdict& sv, const rsd::VerdictOptions& o) {
+  json criteria = json::array();
+  for (const rsd::VerdictCriterion& c : sv.criteria)
+    criteria.push_back(
+        {{"name", c.name},
+         {"question", c.question == rsd::Question::process_scales ? "process_scales"
+                                                                  : "product_same"},
+         {"unit", c.unit},
+         {"lab", optional_number(c.lab)},
+         {"plant", optional_number(c.plant)},
+         {"lab_spread", optional_number(c.lab_spread)},
+         {"plant_spread", optional_number(c.plant_spread)},
+         {"difference", optional_number(c.difference)},
+         {"stated_tolerance", c.stated_tolerance},
+         {"band", c.band},
+         {"tolerance", c.tolerance},
+         {"passed", c.passed},
+         {"at_revolution", optional_number(c.at_revolution)},
+         {"note", c.note}});
+  return {{"collapse", sv.collapse},
+          {"words", sv.collapse ? "collapse" : "no collapse"},
+          {"process_scales", sv.process_scales},
+          {"product_same", sv.product_same},
+          {"reason", sv.reason},
+          {"criteria", criteria},
+          {"band_source", sv.band_source},
+          {"tolerance_from_replicates", sv.lab_runs + sv.plant_runs > 2},
+          {"window", {{"from_revolution", sv.window_from_revolution},
+                      {"to_revolution", sv.window_to_revolution},
+                      {"rule", "opens at " + fmt("%g", o.window_start) +
+                                   " of the lab's spray (the paper's first sample, 5 of 20 "
+                                   "min, Sec. 4.1) and runs to the end of the runs"}}},
+          {"options", {{"target_rsd", o.target_rsd},
+                       {"rsd_tolerance", o.rsd_tolerance},
+                       {"rms_tolerance", o.rms_tolerance},
+                       {"revolutions_tolerance", o.revolutions_tolerance},
+                       {"window_start", o.window_start},
+                       {"confidence", o.confidence}}},
+          {"grid", {{"revolutions", sv.curves.revolutions}, {"tolerance", sv.curves.tolerance}}},
+          {"criterion", "lib/rsd scale_up_verdict: collapse when every criterion is within "
+                        "max(its stated tolerance, its replicate band)"}};
+}
+
 }  // namespace
 
 std::string against_paper_band(double rsd) {
   return rsd < paper_rsd_low ? "below" : rsd > paper_rsd_high ? "above" : "within";
 }
 
-json analyse_scales(const std::vector<ScaleRuns>& scales) {
+json analyse_scales(const std::vector<ScaleRuns>& scales, const rsd::VerdictOptions& options) {
   json out;
   std::vector<std::vector<rsd::Curve>> curves;
   std::vector<rsd::Curve> every;
@@ -121,23 +186,15 @@ json analyse_scales(const std::vector<ScaleRuns>& scales) {
     v = {{"collapse", false}, {"words", "no collapse"},
          {"reason", "no collapse: the curves cannot be compared: " + grid_error}};
   } else {
-    const rsd::CollapseVerdict cv = rsd::collapse_verdict(curves);
-    v["collapse"] = cv.collapse;
-    v["words"] = cv.collapse ? "collapse" : "no collapse";
-    v["reason"] = cv.reason;
-    v["tolerance_from_replicates"] = cv.tolerance_from_replicates;
-    v["worst_revolution"] = cv.worst_revolution;
-    v["worst_difference"] = cv.worst_difference;
-    v["worst_tolerance"] = cv.worst_tolerance;
-    v["max_absolute_difference"] = cv.difference.max_absolute;
-    v["rms_absolute_difference"] = cv.difference.rms_absolute;
-    v["max_relative_difference"] = cv.difference.max_relative;
-    v["from_revolution"] = cv.difference.from_revolution;
-    v["to_revolution"] = cv.difference.to_revolution;
-    v["grid"] = {{"revolutions", cv.revolutions}, {"tolerance", cv.tolerance}};
+    try {
+      v = verdict_json(rsd::scale_up_verdict(replicates_of(scales[0]), replicates_of(scales[1]),
+                                             options),
+                       options);
+    } catch (const rsd::DataError& e) {
+      v = {{"collapse", false}, {"words", "no collapse"},
+           {"reason", std::string("no collapse: the curves cannot be compared: ") + e.what()}};
+    }
   }
-  v["criterion"] = "lib/rsd collapse_verdict: spread of the scales' mean RSD curves within "
-                   "max(0.02, 3 s sqrt(2/n)) at every point of the common revolution range";
   out["verdict"] = v;
   return out;
 }
@@ -179,6 +236,10 @@ void plot_files(const std::string& dir, const json& report) {
       rev.vlines.push_back({s["summary"]["spray_end_revolutions"].get<double>(),
                             "end of spray, " + s["name"].get<std::string>(), colour});
   }
+  const json& v = report["verdict"];
+  if (v.contains("window"))
+    rev.vlines.push_back({v["window"]["from_revolution"].get<double>(),
+                          "compared from here (verdict window)", "#7f7f7f"});
   report::write_svg(dir + "/rsd.svg", rev);
   report::write_svg(dir + "/rsd_vs_time.svg", time);
 }
@@ -234,6 +295,20 @@ std::string verify_text(const json& r) {
   }
   const json& v = r["verdict"];
   t += "verdict: " + v["reason"].get<std::string>() + "\n";
+  if (v.contains("criteria")) {
+    t += "  band: " + v["band_source"].get<std::string>() + "; window " +
+         shown(v["window"]["from_revolution"]) + " to " + shown(v["window"]["to_revolution"]) +
+         " rev\n";
+    t += fmt_row("criterion", "lab", "plant", "difference", "tolerance", "");
+    for (const json& c : v["criteria"])
+      t += fmt_row(c["name"].get<std::string>(), shown(c["lab"]), shown(c["plant"]),
+                   shown(c["difference"]),
+                   c["difference"].is_number() ? shown(c["tolerance"]) : std::string("-"),
+                   std::string(c["passed"].get<bool>() ? "passed" : "FAILED") + " (" +
+                       (c["question"] == "process_scales" ? "does the process scale"
+                                                          : "is the product the same") +
+                       ")");
+  }
   t += "wall time " + shown(r["timings"]["wall_time_s"], "%.1f") + " s (" +
        std::to_string(r["timings"]["workers"].get<int>()) + " run(s) at a time)\n";
   return t;

@@ -5,6 +5,8 @@
 #include "scene_builder.hpp"
 #include "simulate_run.hpp"
 
+#include "scaleup/rsd.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -26,7 +28,9 @@ struct ScaleRuns {
 // Per-scale curves (each run and the replicate band on the common grid), the summaries (RSD at
 // end of spray against the paper's band, revolutions to RSD 0.1) and the collapse verdict.
 // Every number finite; what cannot be computed is null with a reason.
-nlohmann::json analyse_scales(const std::vector<ScaleRuns>& scales);
+// The verdict is rsd::scale_up_verdict of the first scale (lab) against the second (plant).
+nlohmann::json analyse_scales(const std::vector<ScaleRuns>& scales,
+                              const rsd::VerdictOptions& options);
 
 // "within", "above" or "below" the paper's 0.09-0.109 band.
 std::string against_paper_band(double rsd);

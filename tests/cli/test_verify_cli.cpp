@@ -25,6 +25,7 @@ namespace scaleup_verify_cli {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace scaleup::testing::cli;
+using Catch::Matchers::Contains;
 
 const std::string lab = std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json";
 const std::string broken = std::string(SCALEUP_DATA_DIR) + "/tiny_verify_broken_fr_proposal.json";
@@ -115,7 +116,28 @@ void check_files(const fs::path& d) {
   const std::string words = r["verdict"]["words"];
   CHECK((words == "collapse" || words == "no collapse"));
   CHECK(r["verdict"]["tolerance_from_replicates"] == true);
-  CHECK(slurp(d / "report.txt").find("verdict: ") != std::string::npos);
+  // The verdict in the figures an engineer decides by (lib/rsd scale_up_verdict), each with both
+  // scales, its band from the two replicates and the tolerance it was held to.
+  const json& v = r["verdict"];
+  CHECK(v["collapse"] == (v["process_scales"].get<bool>() && v["product_same"].get<bool>()));
+  REQUIRE(v["criteria"].size() == 5);
+  bool any_band = false;
+  for (const json& c : v["criteria"]) {
+    for (const char* key : {"name", "question", "lab", "plant", "difference", "tolerance", "band",
+                            "stated_tolerance", "passed", "note"})
+      CHECK(c.contains(key));
+    CHECK(c["tolerance"].get<double>() >= c["stated_tolerance"].get<double>());
+    any_band = any_band || c["band"].get<double>() > 0;
+  }
+  CHECK(any_band);
+  CHECK_THAT(v["band_source"].get<std::string>(), Contains("2 (lab) and 2 (plant)"));
+  // Spray ends after two revolutions: the window opens at a quarter of it.
+  CHECK(v["window"]["from_revolution"].get<double>() == Approx(0.5).epsilon(0.05));
+  CHECK(v["options"]["target_rsd"] == 0.1);
+  const std::string text = slurp(d / "report.txt");
+  CHECK(text.find("verdict: ") != std::string::npos);
+  CHECK(text.find("rsd_at_end_of_spray") != std::string::npos);
+  CHECK(text.find("is the product the same") != std::string::npos);
 }
 
 void check_plots(const fs::path& d) {
@@ -125,6 +147,7 @@ void check_plots(const fs::path& d) {
     CHECK(check_xml_and_count_paths(svg) == 2);  // lab and plant
     CHECK(svg.find("class=\"band\"") != std::string::npos);  // replicate bands
     CHECK(svg.find("RSD = 0.1") != std::string::npos);
+    if (std::string(f) == "rsd.svg") CHECK(svg.find("verdict window") != std::string::npos);
     CHECK(svg.find("nan") == std::string::npos);
   }
   CHECK(slurp(d / "rsd.svg").find("Drum revolutions (-)") != std::string::npos);

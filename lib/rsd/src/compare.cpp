@@ -64,6 +64,9 @@ void check_criterion(const CollapseCriterion& c) {
   if (!(c.window_fraction >= 0.0 && c.window_fraction <= 0.5))
     detail::fail("collapse criterion: window_fraction must lie in [0, 0.5], got " +
                  detail::number(c.window_fraction));
+  if (!std::isfinite(c.from_revolution))
+    detail::fail("collapse criterion: from_revolution must be finite, got " +
+                 detail::number(c.from_revolution));
   if (c.grid_points < 2)
     detail::fail("collapse criterion: grid_points must be at least 2, got " +
                  std::to_string(c.grid_points));
@@ -115,7 +118,16 @@ CollapseVerdict collapse_verdict(std::span<const std::vector<Curve>> scales,
       detail::fail("collapse verdict: scale " + std::to_string(i) + " has no curves");
     all.insert(all.end(), scales[i].begin(), scales[i].end());
   }
-  const std::vector<double> grid = common_revolution_grid(all, criterion.grid_points);
+  std::vector<double> grid = common_revolution_grid(all, criterion.grid_points);
+  if (criterion.from_revolution > grid.front()) {
+    const double from = criterion.from_revolution, to = grid.back();
+    if (!(from < to))
+      detail::fail("collapse verdict: the comparison starts at " + detail::number(from) +
+                   " rev, after the curves' common range ends at " + detail::number(to) + " rev");
+    for (std::size_t j = 0; j < grid.size(); ++j)
+      grid[j] = from + (to - from) * static_cast<double>(j) / static_cast<double>(grid.size() - 1);
+    grid.back() = to;
+  }
   const std::size_t points = grid.size();
 
   std::vector<std::vector<double>> means;
@@ -159,6 +171,7 @@ CollapseVerdict collapse_verdict(std::span<const std::vector<Curve>> scales,
   v.worst_revolution = grid[worst];
   v.worst_difference = spread[worst];
   v.worst_tolerance = v.tolerance[worst];
+  v.worst_band = noise[worst];
   v.collapse = spread[worst] <= v.tolerance[worst];
 
   using detail::number;

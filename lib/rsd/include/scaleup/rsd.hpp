@@ -108,11 +108,13 @@ CurveDifference compare_curves(std::span<const Curve> curves, std::size_t grid_p
 // +-window_fraction of the common range around r; n_min the fewest replicates of any scale. Without
 // replicates (every scale one run) the tolerance is absolute_floor. The curves collapse when the
 // spread of the scales' mean curves is within the tolerance at every grid point.
+// from_revolution: the comparison starts there (or where the common range starts, if later).
 struct CollapseCriterion {
   double absolute_floor = 0.02;
   double replicate_factor = 3.0;
   double window_fraction = 0.05;
   std::size_t grid_points = 201;
+  double from_revolution = 0.0;
 };
 
 struct CollapseVerdict {
@@ -123,6 +125,7 @@ struct CollapseVerdict {
   double worst_revolution = 0.0;   // where difference / tolerance is largest
   double worst_difference = 0.0;
   double worst_tolerance = 0.0;
+  double worst_band = 0.0;         // the replicate part of it (0 without replicates)
   std::vector<double> revolutions;  // the common grid, and the tolerance on it (for plots)
   std::vector<double> tolerance;
 };
@@ -133,6 +136,65 @@ CollapseVerdict collapse_verdict(std::span<const std::vector<Curve>> scales,
 // One run per scale: the tolerance is the floor.
 CollapseVerdict collapse_verdict(std::span<const Curve> scales,
                                  const CollapseCriterion& criterion = {});
+
+// ---------------------------------------------------------------------------------------------
+// The scale-up verdict in the figures an engineer decides by (verdict.cpp says why each default)
+// ---------------------------------------------------------------------------------------------
+
+// The replicate runs of one scale (other seeds): each run's curve and where its spray ended
+// (nullopt: it was still spraying at its last sample).
+struct ScaleReplicates {
+  std::vector<Curve> runs;
+  std::vector<std::optional<double>> spray_end_revolutions;  // one per run
+};
+
+struct VerdictOptions {
+  double target_rsd = uniformity_threshold;  // revolutions (and time) to this RSD
+  double rsd_tolerance = 0.02;         // on RSD figures and on the curves' pointwise distance
+  double rms_tolerance = 0.01;         // on the curves' RMS distance over the window
+  double revolutions_tolerance = 0.1;  // relative to the lab's revolutions to target_rsd
+  double window_start = 0.25;          // the compared window opens at this fraction of the lab's spray
+  double confidence = 0.95;            // of the replicate band of each single-figure criterion
+  double replicate_factor = 3.0;       // of the pointwise band (CollapseCriterion)
+  std::size_t grid_points = 201;
+};
+
+// The two questions a scale-up answers, kept apart: does the process scale (the RSD curves collapse
+// in revolutions, the paper's criterion, Fig. 9B), and is the product the same (the uniformity the
+// batch ends with)? A proposal can fail the first and pass the second.
+enum class Question { process_scales, product_same };
+
+struct VerdictCriterion {
+  std::string name;   // curve_max_distance, curve_rms_distance, revolutions_to_target_rsd, ...
+  Question question = Question::process_scales;
+  std::string unit;   // "RSD" or "revolutions"
+  std::optional<double> lab, plant;                 // mean over each scale's runs
+  std::optional<double> lab_spread, plant_spread;   // standard deviation over runs (n - 1)
+  std::optional<double> difference;  // plant - lab; for the curve distances, the distance
+  double stated_tolerance = 0.0;
+  double band = 0.0;       // replicate band of the difference; 0 without replicates
+  double tolerance = 0.0;  // max(stated_tolerance, band)
+  bool passed = false;
+  std::optional<double> at_revolution;  // where the figure is read, when it is one point
+  std::string note;                     // one line: how it is read, or why it is missing
+};
+
+struct ScaleUpVerdict {
+  bool collapse = false;        // every criterion passed
+  bool process_scales = false;  // every process_scales criterion passed
+  bool product_same = false;    // every product_same criterion passed
+  std::vector<VerdictCriterion> criteria;
+  double window_from_revolution = 0.0, window_to_revolution = 0.0;
+  std::size_t lab_runs = 0, plant_runs = 0;
+  std::string band_source;  // what the bands cover
+  std::string reason;       // one line: the verdict and the criterion that decides it
+  CollapseVerdict curves;   // the pointwise comparison over the window (grid and tolerance)
+  ReplicateBand lab_band, plant_band;  // each scale's runs on that grid
+};
+
+// DataError on invalid options, scales without runs, mismatched spray-end lists or bad curves.
+ScaleUpVerdict scale_up_verdict(const ScaleReplicates& lab, const ScaleReplicates& plant,
+                                const VerdictOptions& options = {});
 
 // ---------------------------------------------------------------------------------------------
 // Revolutions to uniformity
