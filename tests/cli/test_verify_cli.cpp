@@ -1,5 +1,5 @@
 // `scaleup verify` through the real executable on a tiny coarse-grained case (about 160 spheres
-// per slice, spray over two revolutions): its files, the broken-Fr proposal, checkpoint and
+// per slice, spray over two revolutions): its files, a proposal that breaks Fr and C_Q, checkpoint and
 // resume through a real SIGINT, and its refusals. ctest runs each TEST_CASE in its own process,
 // so what reads one run's files is one TEST_CASE with a SECTION per check: the run is made once.
 #include <catch2/catch.hpp>
@@ -28,7 +28,8 @@ using namespace scaleup::testing::cli;
 using Catch::Matchers::Contains;
 
 const std::string lab = std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json";
-const std::string broken = std::string(SCALEUP_DATA_DIR) + "/tiny_verify_broken_fr_proposal.json";
+const std::string tip_speed =
+    std::string(SCALEUP_DATA_DIR) + "/tiny_verify_tip_speed_proposal.json";
 const std::vector<std::string> tiny = {"--diameter-ratio", "16", "--settle", "0.3 s"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -116,6 +117,9 @@ void check_files(const fs::path& d) {
   const std::string words = r["verdict"]["words"];
   CHECK((words == "collapse" || words == "no collapse"));
   CHECK(r["verdict"]["tolerance_from_replicates"] == true);
+  // The design's plant keeps every group: with its replicate band the tiny case collapses
+  // (measured: closest criterion curve_max_distance 0.036 within 0.073).
+  CHECK(r["verdict"]["collapse"] == true);
   // The verdict in the figures an engineer decides by (lib/rsd scale_up_verdict), each with both
   // scales, its band from the two replicates and the tolerance it was held to.
   const json& v = r["verdict"];
@@ -154,21 +158,32 @@ void check_plots(const fs::path& d) {
   CHECK(slurp(d / "rsd_vs_time.svg").find("Rotation time (s)") != std::string::npos);
 }
 
-TEST_CASE("a proposal that breaks Fr is reported with its broken group and simulated", "[verify]") {
+// The wrong rule of issue 17 on the tiny case: wall tip speed and spray time kept, so Fr halves,
+// C_Q doubles and the plant sprays over half the lab's revolutions. Its RSD falls twice as fast in
+// revolutions: the curves part far beyond their replicate band (measured: 0.32 against a tolerance
+// of 0.05), while the RSD the two batches end with lies within its band (0.08 against 0.15).
+TEST_CASE("a proposal that breaks Fr and C_Q is reported with its broken groups and fails to scale",
+          "[verify]") {
   const fs::path d = fresh("verify_cli", "broken");
-  const Run r = run_scaleup(with({"verify", broken, "--out", d.string(), "--json"}, tiny));
+  const Run r = run_scaleup(
+      with({"verify", tip_speed, "--out", d.string(), "--json", "--replicates", "2"}, tiny));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const json summary = json::parse(r.out);
   const json report = json::parse(slurp(d / "report.json"));
   CHECK(report["inputs"]["mode"] == "proposal");
   const json& groups = report["broken_groups"];
-  CHECK(std::find(groups.begin(), groups.end(), "froude") != groups.end());
+  for (const char* group : {"froude", "flow_rate_number"})
+    CHECK(std::find(groups.begin(), groups.end(), group) != groups.end());
   CHECK(summary["broken_groups"] == groups);
-  // The curves are compared like any other pair; the verdict is what the simulation gives.
-  CHECK(report["verdict"]["grid"]["revolutions"].size() > 10);
+  const json& v = report["verdict"];
+  CHECK(v["collapse"] == false);
+  CHECK(v["process_scales"] == false);
+  CHECK(v["product_same"] == true);
+  CHECK_THAT(v["reason"].get<std::string>(), Contains("decided by curve_max_distance"));
+  CHECK(v["criteria"][0]["difference"].get<double>() > 3 * v["criteria"][0]["tolerance"].get<double>());
   const double plant_rpm = report["scales"][1]["scene"]["speed_rpm"];
-  CHECK(plant_rpm == Approx(28.284).epsilon(1e-4));
+  CHECK(plant_rpm == Approx(10.0).epsilon(1e-6));
 }
 
 // Seed 1 of `replicated`'s runs, interrupted by a real SIGINT once both scales have checkpointed
@@ -231,7 +246,7 @@ TEST_CASE("verify refuses bad input with one line, exit 2 and nothing on stdout"
       {"verify", lab, "--scale", "2", "--geometry", "cube", "--out", "x"},
       {"verify", lab, "--out", "x"},
       {"verify", lab, "--scale", "2", "--particle-diameter", "5 mm", "--diameter-ratio", "10"},
-      {"verify", broken, "--scale", "2", "--out", "x"},
+      {"verify", tip_speed, "--scale", "2", "--out", "x"},
       {"verify", lab, "--scale", "2", "--particle-diameter", "9 cm", "--out", "x"},
   };
   for (const auto& args : cases) {
