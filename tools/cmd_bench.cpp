@@ -101,10 +101,11 @@ void run_bench(BenchOptions o) {
   std::vector<RunJob> jobs;
   for (const Planned& p : planned) {
     const KnobSetting& k = knobs[p.setting];
-    jobs.push_back({k.knob + " " + k.setting + " " + scale_names[p.scale], p.built.scene,
-                    Interval{Interval::Unit::revolutions,
-                             p.built.scene.revolutions / k.fidelity.samples_per_run},
-                    ""});
+    RunJob& job = jobs.emplace_back();
+    job.label = k.knob + " " + k.setting + " " + scale_names[p.scale];
+    job.scene = p.built.scene;
+    job.sample_every = {Interval::Unit::revolutions,
+                        p.built.scene.revolutions / k.fidelity.samples_per_run};
   }
   // Longest first, so that the last run to finish is a short one and no core idles long.
   const int cores = o.cores > 0 ? o.cores

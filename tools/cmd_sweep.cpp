@@ -40,10 +40,13 @@ struct Point {
 std::vector<RunResult> run_points(const std::vector<Point>& points, const SweepOptions& o,
                                   const std::string& kind) {
   std::vector<RunJob> jobs;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    jobs.push_back({kind + " " + points[i].label.dump(), points[i].built.scene,
-                    Interval{Interval::Unit::revolutions, points[i].built.scene.revolutions / 100},
-                    o.out_dir + "/checkpoints/point" + std::to_string(i)});
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    RunJob& job = jobs.emplace_back();
+    job.label = kind + " " + points[i].label.dump();
+    job.scene = points[i].built.scene;
+    job.sample_every = {Interval::Unit::revolutions, points[i].built.scene.revolutions / 100};
+    job.checkpoint_prefix = o.out_dir + "/checkpoints/point" + std::to_string(i);
+  }
   const RunPlan plan =
       plan_runs(jobs, std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   std::fprintf(stderr, "scaleup sweep: %zu runs, %.3g particle-steps planned, about %s\n",

@@ -33,7 +33,7 @@ struct VerifyOptions {
   rsd::VerdictOptions verdict;
   std::optional<double> scale;
   std::string diameter, length;
-  int replicates = 1, cores = 0;
+  int replicates = 1, droplet_replicates = 1, cores = 0;
   long seed = 1;
   bool json_out = false, dry_run = false;
 };
@@ -42,7 +42,8 @@ json options_json(const VerifyOptions& o) {
   return {{"input_file", o.input_file}, {"tolerance", o.tolerance},
           {"checkpoint_every", o.checkpoint_every}, {"fidelity", to_json(o.fidelity)},
           {"scale", o.scale ? json(*o.scale) : json()}, {"diameter", o.diameter},
-          {"length", o.length}, {"replicates", o.replicates}, {"seed", o.seed},
+          {"length", o.length}, {"replicates", o.replicates},
+          {"droplet_replicates", o.droplet_replicates}, {"seed", o.seed},
           {"verdict", to_json(o.verdict)}};
 }
 
@@ -106,6 +107,7 @@ VerifyOptions options_from(const json& j, const VerifyOptions& given, const std:
   o.diameter = saved.text("diameter");
   o.length = saved.text("length");
   o.replicates = static_cast<int>(saved.integer("replicates", INT_MIN, INT_MAX));
+  o.droplet_replicates = static_cast<int>(saved.integer("droplet_replicates", INT_MIN, INT_MAX));
   o.seed = static_cast<long>(saved.integer("seed", LONG_MIN, LONG_MAX));
   o.verdict = verdict_options_from(saved.at("verdict"), file);
   return o;
@@ -124,6 +126,12 @@ struct Scales {
   std::vector<std::string> broken_groups;
   std::string mode;
 };
+
+// Droplet replicate d of the mechanics run with filling seed `seed`: its own stream, apart from
+// every other run's (the filling seeds of a verify are small consecutive numbers).
+std::uint64_t droplet_seed(std::uint64_t seed, int d) {
+  return seed * 1000003ULL + static_cast<std::uint64_t>(d) + 1;
+}
 
 Scales design_scales(const json& input, const VerifyOptions& o) {
   Scales s;
@@ -193,6 +201,7 @@ void run_verify(VerifyOptions o) {
   }
   // Checked on the command line too; again here for the options a resumed run reads back.
   checked_whole("--replicates", o.replicates, 1, max_replicates);
+  checked_whole("--droplet-replicates", o.droplet_replicates, 1, max_replicates);
   checked_whole("--seed", o.seed, 0, max_seed);
   const json lib_input = without_dem_block(input, dem_block);
   const DemSettings dem_settings = read_dem_settings(dem_block);
@@ -204,6 +213,8 @@ void run_verify(VerifyOptions o) {
 
   std::vector<ScaleRuns> scales(2);
   std::vector<RunJob> jobs;
+  std::vector<int> scale_of_job;
+  // The mechanics runs first, then their droplet replicates, which start from their forks.
   for (int i = 0; i < 2; ++i) {
     ScaleRuns& s = scales[i];
     s.name = i == 0 ? "lab" : "plant";
@@ -211,13 +222,37 @@ void run_verify(VerifyOptions o) {
       const std::uint64_t seed = static_cast<std::uint64_t>(o.seed) + k;
       BuiltScene b = build_scene(i == 0 ? sc.lab : sc.plant, fidelity, dem_settings, seed);
       const double every = b.scene.revolutions / fidelity.samples_per_run;
-      jobs.push_back({s.name + " seed " + std::to_string(seed), b.scene,
-                      Interval{Interval::Unit::revolutions, every},
-                      o.out_dir + "/checkpoints/" + s.name + "_seed" + std::to_string(seed)});
+      const std::string prefix = o.out_dir + "/checkpoints/" + s.name + "_seed" + std::to_string(seed);
+      RunJob job;
+      job.label = s.name + " seed " + std::to_string(seed);
+      job.scene = b.scene;
+      job.sample_every = {Interval::Unit::revolutions, every};
+      job.checkpoint_prefix = prefix;
+      if (o.droplet_replicates > 1) {
+        job.fork_path = prefix + "_fork";
+        job.recast_seed = droplet_seed(seed, 0);
+      }
+      jobs.push_back(job);
+      scale_of_job.push_back(i);
       s.seeds.push_back(seed);
+      s.droplet_seeds.push_back(job.recast_seed);
       if (k == 0) s.built = std::move(b);
     }
   }
+  const std::size_t mechanics_runs = jobs.size();
+  for (std::size_t base = 0; base < mechanics_runs; ++base)
+    for (int d = 1; d < o.droplet_replicates; ++d) {
+      RunJob job = jobs[base];
+      job.label += " droplets " + std::to_string(d);
+      job.checkpoint_prefix += "_droplets" + std::to_string(d);
+      job.fork_path.clear();
+      job.base_job = static_cast<int>(base);
+      job.recast_seed = droplet_seed(scales[scale_of_job[base]].seeds[base % o.replicates], d);
+      jobs.push_back(job);
+      scale_of_job.push_back(scale_of_job[base]);
+      scales[scale_of_job[base]].seeds.push_back(scales[scale_of_job[base]].seeds[base % o.replicates]);
+      scales[scale_of_job[base]].droplet_seeds.push_back(job.recast_seed);
+    }
   const int cores = o.cores > 0 ? o.cores
                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const RunPlan plan = plan_runs(jobs, cores);
@@ -260,8 +295,9 @@ void run_verify(VerifyOptions o) {
     std::fflush(stdout);
     std::exit(130);
   }
+  // Each scale's runs in the order of its seeds lists (mechanics runs, then droplet replicates).
   for (std::size_t j = 0; j < results.size(); ++j)
-    scales[j / o.replicates].runs.push_back(std::move(results[j]));
+    scales[scale_of_job[j]].runs.push_back(std::move(results[j]));
 
   json report = analyse_scales(scales, o.verdict);
   report["inputs"] = {{"input_file", o.input_file}, {"mode", sc.mode},
@@ -320,6 +356,10 @@ void add_verify_command(CLI::App& app) {
   add_fidelity_options(cmd, o->fidelity);
   whole_in(cmd->add_option("--replicates", o->replicates,
                            "seeds per scale (default 1; >= 2: noise band)"),
+           1, max_replicates);
+  whole_in(cmd->add_option("--droplet-replicates", o->droplet_replicates,
+                           "droplet seeds per run (default 1): replicates of the liquid over "
+                           "each run's flow, which cost a replay once the run replays"),
            1, max_replicates);
   whole_in(cmd->add_option("--seed", o->seed, "base seed: replicate k uses seed + k (default 1)"),
            0, max_seed);

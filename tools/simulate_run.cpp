@@ -146,8 +146,14 @@ RunResult run_scene(const dem::Scene& scene, const RunOptions& options) {
   }
   const CheckpointOptions& cp = options.checkpoint;
   LoopState st;
+  if ((!options.fork_path.empty() || !options.start_from.empty()) && !options.recast_seed)
+    throw std::logic_error("run_scene: a fork or a start from one needs recast_seed");
   const bool resuming = cp.resume && !cp.path.empty() && run_state_exists(cp.path);
-  dem::Simulation sim = resuming ? load_run_state(cp.path, scene, st) : dem::Simulation(scene);
+  const bool from_fork = !resuming && !options.start_from.empty();
+  dem::Simulation sim = resuming    ? load_run_state(cp.path, scene, st)
+                        : from_fork ? load_run_state(options.start_from, scene, st)
+                                    : dem::Simulation(scene);
+  if (from_fork) sim.reseed_droplets(*options.recast_seed);
   if (options.threads > 0) sim.set_threads(options.threads);
   const double n = static_cast<double>(sim.size());
   const double target_rev = scene.revolutions;
@@ -170,7 +176,7 @@ RunResult run_scene(const dem::Scene& scene, const RunOptions& options) {
   };
 
   Clock::time_point t0 = Clock::now();
-  if (!resuming) {
+  if (!resuming && !from_fork) {
     report("settling", 0);
     st.settled = sim.settle();
     st.step_wall_s += seconds_since(t0);
@@ -184,11 +190,14 @@ RunResult run_scene(const dem::Scene& scene, const RunOptions& options) {
     if (options.dump_every) st.next_dump = next_event_step(dump_s, dt, 0, st.dump_k);
     if (options.fixed_chunk_steps > 0) st.chunk = options.fixed_chunk_steps;
   }
-  auto save = [&] {
+  // Where droplet replicates start when this run never replays: the settled bed.
+  if (!resuming && !from_fork && !options.fork_path.empty()) save_run_state(settled_fork(options.fork_path), sim, st);
+  auto save_to = [&](const std::string& path) {
     st.earlier_wall_s += seconds_since(start);
-    save_run_state(cp.path, sim, st);
+    save_run_state(path, sim, st);
     st.earlier_wall_s -= seconds_since(start);
   };
+  auto save = [&] { save_to(cp.path); };
   Clock::time_point last_checkpoint = Clock::now();
   while (st.done < end) {
     if (!cp.path.empty()) {
@@ -232,6 +241,12 @@ RunResult run_scene(const dem::Scene& scene, const RunOptions& options) {
     // depend on the wall clock (a resumable run: the end-of-spray sample falls on a chunk end).
     if (st.step_wall_s > 0 && options.fixed_chunk_steps <= 0)
       st.chunk = std::clamp(static_cast<long>(0.1 * sim.steps() / st.step_wall_s), 1L, 10000L);
+    // The fork is taken at a chunk's end, so that where it falls does not depend on the clock.
+    if (!options.fork_path.empty() && !sim.recasting_replay_droplets() &&
+        sim.replay_status().phase == dem::Simulation::ReplayStatus::Phase::replaying) {
+      save_to(options.fork_path);
+      sim.reseed_droplets(*options.recast_seed);
+    }
     report("rotating", st.done);
   }
   // A finished run keeps its last state, so that a resume after a stop elsewhere need not redo it.

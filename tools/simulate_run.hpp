@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -67,6 +68,14 @@ struct RunOptions {
   // When set, the run takes this many threads from its next chunk on (runs side by side pass
   // their cores on as they finish; results do not depend on the thread count).
   const std::atomic<int>* threads_wanted = nullptr;
+  // Replicates of the liquid over one flow (dem::Simulation::reseed_droplets). With fork_path,
+  // the run saves its settled state at settled_fork(fork_path) and its state at fork_path once
+  // it replays, then recasts its droplets with recast_seed. With start_from, it continues from
+  // such a state, reseeding its droplets with recast_seed. Either needs recast_seed; the run's
+  // own checkpoint, when there is one, comes first.
+  std::string fork_path;
+  std::string start_from;
+  std::optional<std::uint64_t> recast_seed;
 };
 
 struct TimeseriesRow {
@@ -92,6 +101,7 @@ struct RunResult {
 // stops the run, std::runtime_error when a summary value is not finite. Writes no summary: that
 // is the caller's, after it has the whole result.
 RunResult run_scene(const dem::Scene& scene, const RunOptions& options);
+inline std::string settled_fork(const std::string& fork_path) { return fork_path + "_settled"; }
 
 // The timeseries as CSV with a header line; a value observe() could not measure (no fitted
 // surface, or a bed too shallow for its fill level) is left empty.

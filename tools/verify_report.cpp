@@ -5,6 +5,7 @@
 
 #include "scaleup/rsd.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -53,6 +54,49 @@ rsd::ScaleReplicates replicates_of(const ScaleRuns& s) {
 }
 
 json optional_number(const std::optional<double>& x) { return x ? json(*x) : json(); }
+
+// Runs of one scale grouped by their filling seed (a mechanics run and its droplet replicates).
+std::vector<std::vector<rsd::Curve>> groups_of(const ScaleRuns& s) {
+  std::vector<std::uint64_t> seen;
+  std::vector<std::vector<rsd::Curve>> groups;
+  for (std::size_t k = 0; k < s.runs.size(); ++k) {
+    const auto at = std::find(seen.begin(), seen.end(), s.seeds[k]);
+    if (at == seen.end()) seen.push_back(s.seeds[k]), groups.emplace_back();
+    groups[static_cast<std::size_t>(std::find(seen.begin(), seen.end(), s.seeds[k]) -
+                                    seen.begin())]
+        .push_back(s.runs[k].liquid.all);
+  }
+  return groups;
+}
+
+// Which sources of run-to-run noise the band covers, in the user's terms.
+std::string band_source(const std::vector<ScaleRuns>& scales) {
+  const auto groups = groups_of(scales.front());
+  const std::size_t mechanics = groups.size(), droplets = groups.front().size();
+  if (mechanics == 1 && droplets == 1)
+    return "none: one run per scale, so every tolerance is the stated one";
+  std::string text = "per scale " + std::to_string(mechanics) + " mechanics run(s) (filling seeds)";
+  if (droplets > 1)
+    text += " x " + std::to_string(droplets) + " droplet seeds over each recorded flow";
+  text += mechanics > 1 && droplets > 1 ? ": both sources"
+          : mechanics > 1              ? ": the mechanics and, with them, the droplets"
+                                       : ": the droplets only, not the filling";
+  return text;
+}
+
+// The split of the spread into its sources, when there are at least two of each.
+std::optional<json> sources_of(const ScaleRuns& s, double from_revolution) {
+  const auto groups = groups_of(s);
+  if (groups.size() < 2 || groups.front().size() < 2) return std::nullopt;
+  const rsd::SpreadSources x = rsd::spread_sources(groups, from_revolution);
+  return json{{"mechanics_runs", x.groups},
+              {"droplet_replicates", x.runs_per_group},
+              {"from_revolution", x.from_revolution},
+              {"to_revolution", x.to_revolution},
+              {"droplet_sd", x.droplet_sd},
+              {"mechanics_sd", x.mechanics_sd},
+              {"mechanics_share", x.mechanics_share}};
+}
 
 json verdict_json(const rsd::ScaleUpVerdict& sv, const rsd::VerdictOptions& o) {
   json criteria = json::array();
@@ -137,6 +181,7 @@ json analyse_scales(const std::vector<ScaleRuns>& scales, const rsd::VerdictOpti
       to_threshold.push_back(sm.value("revolutions_to_rsd_0.1", json()));
       spray_end.push_back(sm.value("spray_end_revolutions", json()));
       runs.push_back({{"seed", s.seeds[k]},
+                      {"droplet_seed", s.droplet_seeds[k] ? json(*s.droplet_seeds[k]) : json()},
                       {"rsd_at_end_of_spray", at_end.back()},
                       {"revolutions_to_rsd_0.1", to_threshold.back()},
                       {"spray_end_revolutions", spray_end.back()},
@@ -190,6 +235,11 @@ json analyse_scales(const std::vector<ScaleRuns>& scales, const rsd::VerdictOpti
       v = verdict_json(rsd::scale_up_verdict(replicates_of(scales[0]), replicates_of(scales[1]),
                                              options),
                        options);
+      v["band_source"] = band_source(scales);
+      for (std::size_t i = 0; i < scales.size(); ++i)
+        if (const auto split = sources_of(scales[i], v["window"]["from_revolution"].get<double>()))
+          js[i]["spread_sources"] = *split;
+      out["scales"] = js;
     } catch (const rsd::DataError& e) {
       v = {{"collapse", false}, {"words", "no collapse"},
            {"reason", std::string("no collapse: the curves cannot be compared: ") + e.what()}};
@@ -261,7 +311,10 @@ void csv_files(const std::string& dir, const json& report, const std::vector<Sca
   }
   for (const ScaleRuns& s : scales)
     for (std::size_t k = 0; k < s.runs.size(); ++k)
-      write_file_atomically(dir + "/rsd_" + s.name + "_seed" + std::to_string(s.seeds[k]) + ".csv",
+      write_file_atomically(dir + "/rsd_" + s.name + "_seed" + std::to_string(s.seeds[k]) +
+                                (s.droplet_seeds[k] ? "_droplets" + std::to_string(*s.droplet_seeds[k])
+                                                    : std::string()) +
+                                ".csv",
                             liquid_csv(s.runs[k].liquid));
 }
 
@@ -292,6 +345,13 @@ std::string verify_text(const json& r) {
          sm["rsd_at_end_of_spray_against_paper"].get<std::string>() +
          " the paper's 0.09-0.109), RSD 0.1 reached at " + shown(sm["revolutions_to_rsd_0.1"]) +
          " rev\n";
+    if (s.contains("spread_sources")) {
+      const json& x = s["spread_sources"];
+      t += "    run-to-run spread of the RSD from " + shown(x["from_revolution"]) +
+           " rev: droplets " + shown(x["droplet_sd"]) + ", mechanics " +
+           shown(x["mechanics_sd"]) + " (" + fmt("%.0f", 100 * x["mechanics_share"].get<double>()) +
+           " % of the variance from the mechanics)\n";
+    }
   }
   const json& v = r["verdict"];
   t += "verdict: " + v["reason"].get<std::string>() + "\n";

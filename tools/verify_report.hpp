@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,9 @@ inline constexpr double paper_rsd_low = 0.09, paper_rsd_high = 0.109;
 struct ScaleRuns {
   std::string name;  // "lab", "plant"
   BuiltScene built;
-  std::vector<std::uint64_t> seeds;
-  std::vector<RunResult> runs;  // one per seed
+  std::vector<std::uint64_t> seeds;  // filling seed of each run
+  std::vector<std::optional<std::uint64_t>> droplet_seeds;  // of each run that recasts droplets
+  std::vector<RunResult> runs;  // one per entry of seeds
 };
 
 // Per-scale curves (each run and the replicate band on the common grid), the summaries (RSD at

@@ -1,5 +1,7 @@
 #include "verify_runs.hpp"
 
+#include "simulate_run_state.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +11,7 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -93,8 +96,10 @@ RunPlan plan_runs(const std::vector<RunJob>& jobs, int cores) {
   }
   double longest = 0;
   for (const RunJob& job : jobs) {
-    const double steps = static_cast<double>(planned_steps(job.scene)) *
-                         static_cast<double>(job.scene.particle_count.value_or(0));
+    // A droplet replicate replays its base's recording: about 1/5000 of a mechanics step each.
+    const double steps = job.base_job >= 0 ? 0.0
+                                           : static_cast<double>(planned_steps(job.scene)) *
+                                                 static_cast<double>(job.scene.particle_count.value_or(0));
     plan.particle_steps.push_back(steps);
     plan.planned_particle_steps += steps;
     longest = std::max(longest, steps);
@@ -119,6 +124,22 @@ std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& 
   // leave cores idle once the small ones finish: the last runs take over their cores.
   std::atomic<int> threads_wanted{plan.threads_per_run};
   std::atomic<int> running{0};
+  const std::unique_ptr<std::atomic<bool>[]> finished(new std::atomic<bool>[jobs.size()]);
+  for (std::size_t i = 0; i < jobs.size(); ++i) finished[i] = false;
+  // A droplet replicate starts from its base's state once that replays, or, if it never does,
+  // from its settled bed once it has finished: wait for one, unless this run has its own
+  // checkpoint to resume or the batch is stopping.
+  auto fork_for = [&](const RunJob& job) -> std::string {
+    if (job.base_job < 0) return "";
+    const std::string& fork = jobs[job.base_job].fork_path;
+    for (;;) {
+      if (options.resume && run_state_exists(job.checkpoint_prefix)) return "";
+      if (run_state_exists(fork)) return fork;
+      if (finished[job.base_job]) return settled_fork(fork);
+      if (stop_flag.load() || failed.load()) throw RunInterrupted(job.label + ": not started");
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  };
   auto worker = [&] {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       ++running;
@@ -133,7 +154,10 @@ std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& 
       // A failed run stops the others too, so that its error is not held back for hours.
       run.checkpoint.stop_requested = [&] { return stop_flag.load() || failed.load(); };
       run.progress = [&progress, i](const RunProgress& p) { progress.update(i, p); };
+      run.fork_path = jobs[i].fork_path;
+      run.recast_seed = jobs[i].recast_seed;
       try {
+        run.start_from = fork_for(jobs[i]);
         results[i] = run_scene(jobs[i].scene, run);
       } catch (const RunInterrupted&) {
         errors[i] = std::current_exception();
@@ -141,6 +165,7 @@ std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& 
         errors[i] = std::current_exception();
         failed.store(true);
       }
+      finished[i] = true;
       const int still = --running;
       if (next.load() >= jobs.size() && still > 0)
         threads_wanted.store(std::max(plan.threads_per_run, plan.cores / still));

@@ -4,6 +4,8 @@
 
 #include "simulate_run.hpp"
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,11 @@ struct RunJob {
   dem::Scene scene;
   Interval sample_every;
   std::string checkpoint_prefix;  // DIR/checkpoints/<name>
+  // Droplet replicates (RunOptions): a base run forks at fork_path; a replicate names its base
+  // job, waits for that fork and starts from it. Both recast with recast_seed.
+  std::string fork_path;
+  int base_job = -1;
+  std::optional<std::uint64_t> recast_seed;
 };
 
 // Measured here on the Table 1 kernel: about 4e6 particle-steps per second on one core.

@@ -54,7 +54,8 @@ std::string invocation(const std::function<void(json&)>& damage = {}) {
                             {"replay", "1"}, {"slice_width_factor", nullptr},
                             {"diameter_ratio", 16}, {"extra_revolutions", nullptr},
                             {"rayleigh_fraction", nullptr}, {"shear_modulus_scale", nullptr}}},
-              {"scale", 2}, {"diameter", ""}, {"length", ""}, {"replicates", 1}, {"seed", 1},
+              {"scale", 2}, {"diameter", ""}, {"length", ""}, {"replicates", 1},
+              {"droplet_replicates", 1}, {"seed", 1},
               {"verdict", {{"target_rsd", 0.1}, {"rsd_tolerance", 0.02}, {"rms_tolerance", 0.01},
                            {"revolutions_tolerance", 0.1}, {"window_start", 0.25}}}}},
             {"input", json::parse(lab)}};
@@ -126,6 +127,8 @@ const std::vector<Case>& verify_cases() {
       plan({"--scale", "2", "--replicates", "-1"}, "--replicates"),
       plan({"--scale", "2", "--replicates", "1001"}, "--replicates"),
       plan({"--scale", "2", "--replicates", "4294967297"}, "--replicates"),
+      plan({"--scale", "2", "--droplet-replicates", "0"}, "--droplet-replicates"),
+      plan({"--scale", "2", "--droplet-replicates", "1001"}, "--droplet-replicates"),
       plan({"--scale", "2", "--target-rsd", "0"}, "--target-rsd"),
       plan({"--scale", "2", "--target-rsd", "1"}, "--target-rsd"),
       plan({"--scale", "2", "--target-rsd", "nan"}, "--target-rsd"),

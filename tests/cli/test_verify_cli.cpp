@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -134,7 +135,7 @@ void check_files(const fs::path& d) {
     any_band = any_band || c["band"].get<double>() > 0;
   }
   CHECK(any_band);
-  CHECK_THAT(v["band_source"].get<std::string>(), Contains("2 (lab) and 2 (plant)"));
+  CHECK_THAT(v["band_source"].get<std::string>(), Contains("2 mechanics run(s)"));
   // Spray ends after two revolutions: the window opens at a quarter of it.
   CHECK(v["window"]["from_revolution"].get<double>() == Approx(0.5).epsilon(0.05));
   CHECK(v["options"]["target_rsd"] == 0.1);
@@ -161,12 +162,13 @@ void check_plots(const fs::path& d) {
 // The wrong rule of issue 17 on the tiny case: wall tip speed and spray time kept, so Fr halves,
 // C_Q doubles and the plant sprays over half the lab's revolutions. Its RSD falls twice as fast in
 // revolutions: the curves part far beyond their replicate band (measured: 0.32 against a tolerance
-// of 0.05), while the RSD the two batches end with lies within its band (0.08 against 0.15).
+// of 0.05 with two runs per scale).
 TEST_CASE("a proposal that breaks Fr and C_Q is reported with its broken groups and fails to scale",
           "[verify]") {
   const fs::path d = fresh("verify_cli", "broken");
-  const Run r = run_scaleup(
-      with({"verify", tip_speed, "--out", d.string(), "--json", "--replicates", "2"}, tiny));
+  const Run r = run_scaleup(with({"verify", tip_speed, "--out", d.string(), "--json",
+                                  "--replicates", "2", "--droplet-replicates", "2"},
+                                 tiny));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const json summary = json::parse(r.out);
@@ -179,11 +181,35 @@ TEST_CASE("a proposal that breaks Fr and C_Q is reported with its broken groups 
   const json& v = report["verdict"];
   CHECK(v["collapse"] == false);
   CHECK(v["process_scales"] == false);
-  CHECK(v["product_same"] == true);
   CHECK_THAT(v["reason"].get<std::string>(), Contains("decided by curve_max_distance"));
   CHECK(v["criteria"][0]["difference"].get<double>() > 3 * v["criteria"][0]["tolerance"].get<double>());
   const double plant_rpm = report["scales"][1]["scene"]["speed_rpm"];
   CHECK(plant_rpm == Approx(10.0).epsilon(1e-6));
+  // Two fillings, each with two droplet seeds over its recorded flow: the band covers both
+  // sources, and each scale's spread is split between them.
+  CHECK_THAT(v["band_source"].get<std::string>(), Contains("both sources"));
+  for (const json& s : report["scales"]) {
+    REQUIRE(s["runs"].size() == 4);
+    CHECK(s["seeds"] == json::array({1, 2, 1, 2}));
+    std::set<std::uint64_t> droplet_seeds;
+    for (const json& run : s["runs"]) droplet_seeds.insert(run["droplet_seed"].get<std::uint64_t>());
+    CHECK(droplet_seeds.size() == 4);
+    const json& split = s["spread_sources"];
+    CHECK(split["mechanics_runs"] == 2);
+    CHECK(split["droplet_replicates"] == 2);
+    CHECK(split["droplet_sd"].get<double>() > 0.0);
+    CHECK(split["mechanics_share"].get<double>() >= 0.0);
+    CHECK(split["mechanics_share"].get<double>() <= 1.0);
+  }
+  CHECK(slurp(d / "report.txt").find("% of the variance from the mechanics") != std::string::npos);
+  // A finished batch resumed: every run, droplet replicates included, is read back, not rerun.
+  const Run again = run_scaleup({"verify", "--resume", d.string(), "--json"});
+  INFO(again.err);
+  REQUIRE(again.exit_code == 0);
+  const json resumed = json::parse(slurp(d / "report.json"));
+  for (int s = 0; s < 2; ++s)
+    for (int k = 0; k < 4; ++k)
+      CHECK(resumed["scales"][s]["runs"][k]["curve"] == report["scales"][s]["runs"][k]["curve"]);
 }
 
 // Seed 1 of `replicated`'s runs, interrupted by a real SIGINT once both scales have checkpointed

@@ -85,7 +85,9 @@ TEST_CASE("checkpoint header: written, read back, and every damage named", "[dem
   CHECK(header_refusal(file.substr(0, 25)) == "x.sim: truncated at byte 25 of its header");
   // The format 6 files of earlier builds began with the same text: named by their format.
   CHECK(header_refusal(std::string("scaleup-checkpoint-6\0rest", 25)) ==
-        "x.sim: checkpoint format 6, this build reads 9 (written by another version of scaleup)");
+        "x.sim: checkpoint format 6, this build reads " +
+            std::to_string(CheckpointHeader::current_format) +
+            " (written by another version of scaleup)");
   CHECK_THAT(header_refusal("scaleup-checkpoint-x"), Catch::Contains("no format number"));
   CHECK(header_refusal(file.substr(0, file.size() - 3)) ==
         "x.sim: truncated at byte " + std::to_string(file.size() - 3) + " of " +
@@ -127,11 +129,12 @@ TEST_CASE("a damaged, truncated or foreign checkpoint is refused naming the file
                                       std::to_string(good.size()) + " (file incomplete)");
   }
   SECTION("another format") {
-    std::string bad = good;
-    bad[19] = '5';
+    // "scaleup-checkpoint-<format>" and a NUL (dem.hpp): the number swapped for 5.
+    const std::string bad = "scaleup-checkpoint-5" + good.substr(good.find('\0'));
     write(path, bad);
-    CHECK_THAT(refusal(scene, path), Catch::StartsWith(path + ": checkpoint format 5, this "
-                                                              "build reads 9"));
+    CHECK_THAT(refusal(scene, path),
+               Catch::StartsWith(path + ": checkpoint format 5, this build reads " +
+                                 std::to_string(CheckpointHeader::current_format)));
   }
   SECTION("not a checkpoint at all, or not a file") {
     write(path, "{\"simulation\": 1}");

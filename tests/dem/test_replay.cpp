@@ -13,8 +13,10 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 
 using namespace scaleup::dem;
+using scaleup::dem::testing::same_state;
 
 namespace {
 
@@ -159,6 +161,53 @@ TEST_CASE("a replay resumed from a checkpoint continues bit for bit", "[dem][rep
   CHECK(identical);
   CHECK(resumed.replay_status().boundaries == straight.replay_status().boundaries);
   std::remove(path.c_str());
+}
+
+// Replicates of the liquid over one recorded flow (issue 17): runs forked from one replaying
+// state that recast their droplets with their own seeds.
+TEST_CASE("recast droplets make replicates of the liquid over one recording",
+          "[dem][replay][recast]") {
+  Scene s = replay_slice(LiquidModel::Transfer::per_contact);
+  s.spray->flow_rate_m3_per_s *= 2.0;
+  Simulation base(s);
+  base.settle();
+  const long per_revolution = std::lround(revolution_s(s) / base.time_step().time_step_s);
+  base.step(static_cast<long>(1.8 * per_revolution));
+  REQUIRE(base.replay_status().phase == Simulation::ReplayStatus::Phase::replaying);
+  const std::string fork = "replay_recast_fork.bin", mid = "replay_recast_mid.bin";
+  base.save_checkpoint(fork);
+  auto recast = [&](std::uint64_t seed) {
+    Simulation sim = Simulation::load_checkpoint(s, fork);
+    sim.reseed_droplets(seed);
+    return sim;
+  };
+  Simulation recorded = Simulation::load_checkpoint(s, fork), a = recast(7), b = recast(7),
+             c = recast(8);
+  CHECK(a.recasting_replay_droplets());
+  CHECK_FALSE(recorded.recasting_replay_droplets());
+  for (Simulation* sim : {&recorded, &a, &b, &c}) sim->step(per_revolution / 2);
+  a.save_checkpoint(mid);
+  for (Simulation* sim : {&recorded, &a, &b, &c}) sim->step(per_revolution / 2);
+  Simulation a_resumed = Simulation::load_checkpoint(s, mid);
+  a_resumed.step(per_revolution / 2);
+  // One seed, one liquid history, also across a checkpoint (the recast state is saved).
+  CHECK(same_state(a, b));
+  CHECK(same_state(a, a_resumed));
+  CHECK(a_resumed.recasting_replay_droplets());
+  // Another seed, or the recorded recipients, give another one over the same flow.
+  auto same_liquid = [](const Simulation& x, const Simulation& y) {
+    return std::equal(x.liquid_kg().begin(), x.liquid_kg().end(), y.liquid_kg().begin());
+  };
+  CHECK_FALSE(same_liquid(a, c));
+  CHECK_FALSE(same_liquid(a, recorded));
+  for (const Simulation* sim : {&recorded, &a, &c}) {
+    CHECK(sim->positions()[0] == recorded.positions()[0]);  // the flow is the recorded one
+    CHECK(sim->droplets_cast() == recorded.droplets_cast());  // at the live rate
+    CHECK(std::abs(sim->liquid_held_kg() - sim->liquid_sprayed_kg()) <=
+          1e-12 * sim->liquid_sprayed_kg());
+  }
+  std::remove(fork.c_str());
+  std::remove(mid.c_str());
 }
 
 TEST_CASE("re-identification is one-to-one, nearest first, within a size class",

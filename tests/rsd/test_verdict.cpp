@@ -166,3 +166,40 @@ TEST_CASE("rsd: The verdict refuses bad options and scales", "[rsd][verdict][err
   short_list.spray_end_revolutions.clear();
   CHECK_THAT(data_error([&] { scale_up_verdict(good, short_list); }), Contains("spray ends"));
 }
+
+TEST_CASE("rsd: The spread of grouped replicates is split into its two sources", "[rsd][verdict]") {
+  // Four mechanics runs, each offset by its own normal shift of sd 0.03 over the whole curve,
+  // each with five droplet replicates of independent noise sd 0.01 per sample: the analysis
+  // must give back about 0.03 between and 0.01 within (tolerances: the sampling error of 4
+  // groups and of 5 x 4 x ~300 samples).
+  rsd_test::Noise rng(21);
+  std::vector<std::vector<Curve>> groups;
+  for (int g = 0; g < 4; ++g) {
+    const double shift = 0.03 * rng.normal();
+    groups.emplace_back();
+    for (int k = 0; k < 5; ++k) {
+      Curve c = decaying(100, 0.3, 0.01, rng);
+      for (double& r : c.rsd) r += shift;
+      groups.back().push_back(c);
+    }
+  }
+  const SpreadSources s = spread_sources(groups, 100.0);
+  CHECK(s.groups == 4);
+  CHECK(s.runs_per_group == 5);
+  CHECK(s.from_revolution == 100.0);
+  // The grid (201 points over 300 rev) falls alternately on a sample and half-way between two,
+  // where linear interpolation halves the variance of independent noise: 0.01 sqrt(3/4).
+  CHECK(s.droplet_sd == Approx(0.01 * std::sqrt(0.75)).epsilon(0.05));
+  CHECK(s.mechanics_sd == Approx(0.03).epsilon(0.6));
+  CHECK(s.mechanics_share > 0.5);
+  // Without the shifts the mechanics part is near zero.
+  for (auto& g : groups)
+    for (Curve& c : g) c = decaying(100, 0.3, 0.01, rng);
+  const SpreadSources quiet = spread_sources(groups, 100.0);
+  CHECK(quiet.mechanics_sd < 0.003);
+  CHECK(quiet.mechanics_share < 0.1);
+  using rsd_test::data_error;
+  CHECK_THAT(data_error([&] { spread_sources(std::span(groups).first(1), 0.0); }), Contains("2 groups"));
+  groups[1].pop_back();
+  CHECK_THAT(data_error([&] { spread_sources(groups, 0.0); }), Contains("group 1 has 4 runs"));
+}

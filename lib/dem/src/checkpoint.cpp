@@ -82,6 +82,7 @@ void replay_fields(IO& io, R& r) {
   io.vector(rec.x); io.vector(rec.v); io.vector(rec.w); io.vector(rec.contacts);
   io.vector(rec.x_end);
   io.value(r.cursor); io.value(r.hit_cursor); io.value(r.frame); io.vector(r.open);
+  io.value(r.recast);
 }
 
 // The rest of the physics a resumed run would otherwise mix: materials, rolling model, gravity,
@@ -226,6 +227,25 @@ void NeighbourList::state(IO& io) {
   io.vector(cell_of_); io.vector(x_at_build_); io.value(rebuilds_);
 }
 
+namespace {
+// A generator's state as the standard's text form (portable across builds), after its length.
+void write_random_state(Writer& w, std::string& payload, const std::mt19937_64& rng) {
+  std::ostringstream text;
+  text << rng;
+  w.value(static_cast<std::uint64_t>(text.str().size()));
+  payload += text.str();
+}
+void read_random_state(Reader& r, std::mt19937_64& rng, const char* what) {
+  std::uint64_t length = 0;
+  r.value(length);
+  std::string text(r.in.size() - r.at < length ? 0 : length, '\0');
+  r.take(text.data(), length, what);
+  std::istringstream in(text);
+  in >> rng;
+  if (!in) throw InputError(std::string("damaged: ") + what + " is unreadable");
+}
+}  // namespace
+
 void Simulation::save_checkpoint(const std::string& path) const {
   Impl& s = *impl_;
   std::string payload;
@@ -236,11 +256,8 @@ void Simulation::save_checkpoint(const std::string& path) const {
   const bool has_end = s.spray_end.has_value();
   w.value(has_end);
   w.value(s.spray_end.value_or(0.0));
-  std::ostringstream rng;
-  rng << s.spray_rng;
-  const std::string text = rng.str();
-  w.value(static_cast<std::uint64_t>(text.size()));
-  payload += text;
+  write_random_state(w, payload, s.spray_rng);
+  if (s.replay) write_random_state(w, payload, s.replay->recast_rng);
 
   const std::string header = checkpoint_header_bytes(payload);
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
@@ -282,16 +299,11 @@ Simulation Simulation::load_checkpoint(const Scene& scene, const std::string& pa
     r.value(has_end);
     r.value(end);
     if (has_end) s.spray_end = end;
-    std::uint64_t length = 0;
-    r.value(length);
-    std::string text(r.in.size() - r.at < length ? 0 : length, '\0');
-    r.take(text.data(), length, "the spray's random state");
+    read_random_state(r, s.spray_rng, "the spray's random state");
+    if (s.replay) read_random_state(r, s.replay->recast_rng, "the replay's droplet random state");
     if (r.at != r.in.size())
       throw InputError("damaged: " + std::to_string(r.in.size() - r.at) +
                        " bytes after the last field");
-    std::istringstream rng(text);
-    rng >> s.spray_rng;
-    if (!rng) throw InputError("damaged: the spray's random state is unreadable");
     require_consistent(s);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());

@@ -46,29 +46,34 @@ void Simulation::Impl::deliver_droplet(std::size_t hit) {
                               : std::min(spray_target, static_cast<double>(droplets) * droplet_mass);
 }
 
+// Sec. 3: droplets fall vertically onto the bed, uniformly over the nozzle's wetted spot; each is
+// absorbed by the first particle surface below it. The nozzles take turns.
+std::size_t Simulation::Impl::cast_droplet(std::mt19937_64& rng) {
+  const Nozzle& nozzle = scene.spray->nozzles[next_nozzle];
+  next_nozzle = (next_nozzle + 1) % scene.spray->nozzles.size();
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    // Uniform over the wetted spot: radius ~ sqrt(u).
+    const double rho = 0.5 * nozzle.wetted_spot_diameter_m * std::sqrt(unit(rng));
+    const double phi = 2.0 * M_PI * unit(rng);
+    const int hit = neighbours.first_hit_below(p, nozzle.lateral_position_m + rho * std::cos(phi),
+                                               nozzle.axial_position_m + rho * std::sin(phi));
+    if (hit >= 0) return static_cast<std::size_t>(hit);
+  }
+  throw GuardTripped("spray: 100 droplets in a row missed the bed under the nozzle at z = " +
+                     std::to_string(nozzle.axial_position_m) +
+                     " m; is the wetted spot over the bed?");
+}
+
 void Simulation::Impl::spray_step() {
   const SprayModel& sp = *scene.spray;
   // Q_spr = N m / rho: droplets per second at the set flow rate.
   droplets_due += sp.flow_rate_m3_per_s * sp.liquid_density_kg_per_m3 / droplet_mass * dt;
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   while (droplets_due >= 1.0 && sprayed < spray_target) {
     droplets_due -= 1.0;
-    const Nozzle& nozzle = sp.nozzles[next_nozzle];
-    next_nozzle = (next_nozzle + 1) % sp.nozzles.size();
-    int hit = -1;
-    for (int attempt = 0; attempt < 100 && hit < 0; ++attempt) {
-      // Uniform over the wetted spot: radius ~ sqrt(u).
-      const double rho = 0.5 * nozzle.wetted_spot_diameter_m * std::sqrt(unit(spray_rng));
-      const double phi = 2.0 * M_PI * unit(spray_rng);
-      hit = neighbours.first_hit_below(p, nozzle.lateral_position_m + rho * std::cos(phi),
-                                       nozzle.axial_position_m + rho * std::sin(phi));
-    }
-    if (hit < 0)
-      throw GuardTripped("spray: 100 droplets in a row missed the bed under the nozzle at z = " +
-                         std::to_string(nozzle.axial_position_m) +
-                         " m; is the wetted spot over the bed?");
-    deliver_droplet(static_cast<std::size_t>(hit));
-    if (hit_log) hit_log->push_back(hit);
+    const std::size_t hit = cast_droplet(spray_rng);
+    deliver_droplet(hit);
+    if (hit_log) hit_log->push_back(static_cast<int>(hit));
   }
   if (sprayed >= spray_target && !spray_end) spray_end = time;
 }

@@ -45,6 +45,9 @@ class NeighbourList {
   // The particle whose surface a vertical ray going down through (x, z) meets first, or -1;
   // searched through the cell columns below the ray, top down (spray droplets, Sec. 3).
   int first_hit_below(const Particles& p, double x, double z) const;
+  // Bins `p` for first_hit_below alone, leaving the pairs as they are: a replay that casts
+  // droplets onto recorded positions moves the particles by whole frames, not by a skin.
+  void bin_for_droplets(const Particles& p) { bin(p); }
 
   // Row i holds pairs row_start[i] .. row_start[i+1]-1 with partners j > i, sorted by j.
   std::vector<int> row_start;

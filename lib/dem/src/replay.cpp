@@ -241,7 +241,10 @@ void Simulation::Impl::replay_step() {
   FlowRecording& rec = r.rec;
   if (r.cursor == rec.steps) reidentify();
   const long s = r.cursor;
-  if (s % rec.frame_steps == 0) load_frame(s / rec.frame_steps);
+  if (s % rec.frame_steps == 0) {
+    load_frame(s / rec.frame_steps);
+    if (r.recast) neighbours.bin_for_droplets(p);
+  }
   ++step_count;
   time += dt;
   if (scene.spray && !spray_end && time - rotation_start >= scene.spray->start_delay_s) {
@@ -255,6 +258,10 @@ void Simulation::Impl::replay_step() {
     const std::int64_t total = static_cast<std::int64_t>(rec.hits.size());
     while (droplets_due >= 1.0 && sprayed < spray_target) {
       droplets_due -= 1.0;
+      if (r.recast) {
+        deliver_droplet(cast_droplet(r.recast_rng));
+        continue;
+      }
       r.hit_cursor = std::min(std::max(r.hit_cursor, rec.hit_start[s]), total - 1);
       deliver_droplet(static_cast<std::size_t>(rec.hits[r.hit_cursor++]));
     }
@@ -319,6 +326,23 @@ void Simulation::Impl::replay_transfer(long s) {
     supersaturated += static_cast<long>(liquid[i] > capacity[i]) - static_cast<long>(was_over);
     r.out[i] = r.in[i] = 0.0;
   }
+}
+
+void Simulation::reseed_droplets(std::uint64_t seed) {
+  Impl& s = *impl_;
+  if (!s.replaying()) {
+    s.spray_rng.seed(seed);
+    return;
+  }
+  Replay& r = *s.replay;
+  r.recast = true;
+  r.recast_rng.seed(seed);
+  // The particles stand where the frame under way put them; droplets are cast onto those.
+  if (r.frame >= 0) s.neighbours.bin_for_droplets(s.p);
+}
+
+bool Simulation::recasting_replay_droplets() const {
+  return impl_->replay && impl_->replay->recast;
 }
 
 Simulation::ReplayStatus Simulation::replay_status() const {

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <random>
 #include <unordered_map>
 #include <vector>
 
@@ -62,6 +63,9 @@ struct Replay {
   std::unordered_map<std::uint64_t, std::size_t> open_index;  // replay: pair -> place in open
   std::vector<double> out, in;              // per-particle scratch of one transfer pass
   std::vector<int> touched;
+  // Droplets cast anew onto the recorded positions (Simulation::recast_replay_droplets).
+  bool recast = false;
+  std::mt19937_64 recast_rng;
 };
 
 // A one-to-one assignment target[p] = q of particles at `from` to particles at `to`, nearest

@@ -111,6 +111,8 @@ struct Simulation::Impl {
   void transfer_step();
   void absorb(std::size_t i, double kg);  // adds liquid and, if asked, its mass
   void deliver_droplet(std::size_t hit);   // one droplet (or the last remainder) to `hit`
+  // The particle the next nozzle's droplet lands on, drawn with `rng` (liquid.cpp).
+  std::size_t cast_droplet(std::mt19937_64& rng);
   // Replay (replay.cpp).
   using ReplayStatus = Simulation::ReplayStatus;
   void setup_replay();

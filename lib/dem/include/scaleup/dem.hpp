@@ -338,6 +338,13 @@ class Simulation {
     double mean_match_distance_m = 0;        // of the last re-identification
   };
   ReplayStatus replay_status() const;
+  // From now on droplets are drawn with `seed`. Live, the spray's own stream is reseeded.
+  // Replaying, every droplet is cast anew over the wetted spot onto the recorded positions of the
+  // frame under way, instead of going to the recipient the recording holds. Runs that share a
+  // state and differ in this seed are replicates of the liquid process over one flow (issue 17):
+  // from a replaying state they cost a replay, not the mechanics.
+  void reseed_droplets(std::uint64_t seed);
+  bool recasting_replay_droplets() const;  // replaying with droplets cast anew
   // The wait for steady flow, one row per finished revolution: the means its test compared.
   struct RevolutionMeans {
     double kinetic_energy_j = 0, kinetic_energy_error_j = 0;  // mean and its standard error
@@ -362,10 +369,11 @@ class Simulation {
 // standard library and InputError (a fuzzer compiles it alone). Format 8 stores the arrays in
 // the order of their declarations (each_particle_array, each_pair_array) and no scratch arrays.
 // Format 9 adds the pairs' EPSD2 rolling springs, an array every pair list has (zeros unless the
-// scene rolls by epsd2), so a format 8 file's pair arrays would be misread.
+// scene rolls by epsd2), so a format 8 file's pair arrays would be misread. Format 10 adds the
+// replay's droplet recasting (its flag and random state).
 
 struct CheckpointHeader {
-  static constexpr std::uint32_t current_format = 9;
+  static constexpr std::uint32_t current_format = 10;
   std::uint32_t format = 0;
   std::size_t header_size = 0;      // bytes before the payload
   std::uint64_t payload_size = 0;

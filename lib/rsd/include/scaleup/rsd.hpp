@@ -192,6 +192,22 @@ struct ScaleUpVerdict {
   ReplicateBand lab_band, plant_band;  // each scale's runs on that grid
 };
 
+// How much of the replicate spread of one scale each source gives: `groups` holds runs that share
+// a mechanics run (its droplet replicates over one recorded flow), one group per mechanics run,
+// equally many runs in each. A one-way random-effects analysis at each point of the grid over
+// [from_revolution, the common end]: within = the mean variance inside a group (the droplets),
+// between = max(0, (k var(group means) - within) / k) (the mechanics), each averaged over the
+// grid and reported as a standard deviation. Needs at least 2 groups of at least 2 runs.
+struct SpreadSources {
+  std::size_t groups = 0, runs_per_group = 0;
+  double from_revolution = 0.0, to_revolution = 0.0;
+  double droplet_sd = 0.0;    // within groups
+  double mechanics_sd = 0.0;  // between groups
+  double mechanics_share = 0.0;  // of the total variance
+};
+SpreadSources spread_sources(std::span<const std::vector<Curve>> groups, double from_revolution,
+                             std::size_t grid_points = 201);
+
 // DataError on invalid options, scales without runs, mismatched spray-end lists or bad curves.
 ScaleUpVerdict scale_up_verdict(const ScaleReplicates& lab, const ScaleReplicates& plant,
                                 const VerdictOptions& options = {});
