@@ -85,7 +85,7 @@ TEST_CASE("checkpoint header: written, read back, and every damage named", "[dem
   CHECK(header_refusal(file.substr(0, 25)) == "x.sim: truncated at byte 25 of its header");
   // The format 6 files of earlier builds began with the same text: named by their format.
   CHECK(header_refusal(std::string("scaleup-checkpoint-6\0rest", 25)) ==
-        "x.sim: checkpoint format 6, this build reads 9 (written by another version of scaleup)");
+        "x.sim: checkpoint format 6, this build reads 10 (written by another version of scaleup)");
   CHECK_THAT(header_refusal("scaleup-checkpoint-x"), Catch::Contains("no format number"));
   CHECK(header_refusal(file.substr(0, file.size() - 3)) ==
         "x.sim: truncated at byte " + std::to_string(file.size() - 3) + " of " +
@@ -127,11 +127,12 @@ TEST_CASE("a damaged, truncated or foreign checkpoint is refused naming the file
                                       std::to_string(good.size()) + " (file incomplete)");
   }
   SECTION("another format") {
-    std::string bad = good;
-    bad[19] = '5';
+    // The number of the format before this one (built whole: GCC 12 warns, wrongly, of overlap in
+    // std::string::replace here).
+    const std::string bad = good.substr(0, 19) + "9" + good.substr(21);
     write(path, bad);
-    CHECK_THAT(refusal(scene, path), Catch::StartsWith(path + ": checkpoint format 5, this "
-                                                              "build reads 9"));
+    CHECK_THAT(refusal(scene, path), Catch::StartsWith(path + ": checkpoint format 9, this "
+                                                              "build reads 10"));
   }
   SECTION("not a checkpoint at all, or not a file") {
     write(path, "{\"simulation\": 1}");

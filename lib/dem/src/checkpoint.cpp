@@ -180,9 +180,9 @@ void require_consistent(const Simulation::Impl& s) {
   });
   const NeighbourList& nl = s.neighbours;
   const std::size_t pairs = nl.partner.size();
-  NeighbourList::each_pair_array(nl, [&](const auto& a, NeighbourList::PairRole) {
-    need(a.size() == pairs, "the neighbour list's pair arrays");
-  });
+  NeighbourList::each_pair_array([&](NeighbourList::PairRole, bool used, const auto& a) {
+    need(a.size() == (used ? pairs : 0), "the neighbour list's pair arrays");
+  }, nl);
   const auto rows_ok = [&](const std::vector<int>& start) {
     if (start.empty()) return pairs == 0;
     if (start.size() != n + 1 || start.front() != 0 ||
@@ -220,7 +220,7 @@ std::string read_whole_file(const std::string& path) {
 template <class IO>
 void NeighbourList::state(IO& io) {
   io.vector(row_start); io.vector(in_start);
-  each_pair_array(*this, [&io](auto& a, PairRole) { io.vector(a); });
+  each_pair_array([&io](PairRole, bool, auto& a) { io.vector(a); }, *this);
   io.value(origin_); io.value(cell_m_); io.value(cell_z_);
   io.value(nx_); io.value(ny_); io.value(nz_); io.vector(cell_start_); io.vector(cell_items_);
   io.vector(cell_of_); io.vector(x_at_build_); io.value(rebuilds_);

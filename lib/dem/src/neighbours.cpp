@@ -23,10 +23,17 @@ void sort_row(int* partner, std::size_t b, std::size_t e, SwapRest&& swap_rest) 
     }
 }
 
+// A history entry seen from the pair's other particle (PairRole::history_flips).
+template <class T> T opposite(const T& x) { return T(-x); }
+
 }  // namespace
 
-NeighbourList::NeighbourList(const Domain& domain, double max_diameter_m, double skin_m)
-    : domain_(domain), skin_m_(skin_m), cutoff_m_(max_diameter_m + skin_m) {
+NeighbourList::NeighbourList(const Domain& domain, double max_diameter_m, double skin_m, bool keeps_rolling_spring)
+    : ListedPairs(keeps_rolling_spring),
+      domain_(domain),
+      skin_m_(skin_m),
+      cutoff_m_(max_diameter_m + skin_m),
+      old_(keeps_rolling_spring) {
   if (domain.periodic && domain.length_m < 2.0 * cutoff_m_)
     throw std::invalid_argument("periodic slice shorter than two contact distances");
 }
@@ -115,11 +122,12 @@ void NeighbourList::rebuild(Particles& p) {
     for (std::size_t i = 0; i < n; ++i) p.x[i].z() -= L * std::floor(p.x[i].z() / L);
   }
   bin(p);
+  // The last build's rows and history, for the merge below (partner is its key); the list's
+  // other arrays go along since they are rewritten whole, the outputs stay (they are zeroed).
   old_start_.swap(row_start);
-  old_partner_.swap(partner);
-  old_shear_.swap(shear);
-  old_rolling_spring_.swap(rolling_spring);
-  old_touching_.swap(touching);
+  each_pair_array([](PairRole role, bool, auto& now, auto& before) {
+    if (role != PairRole::output) now.swap(before);
+  }, *this, old_);
 
   const double skin = skin_m_;
   const double L = domain_.length_m;
@@ -211,17 +219,22 @@ void NeighbourList::rebuild(Particles& p) {
     {
       for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
       const std::size_t npairs = row_start[n];
-      each_pair_array(*this, [npairs](auto& a, PairRole) { a.resize(npairs); });
+      each_pair_array([npairs](PairRole, bool used, auto& a) { a.resize(used ? npairs : 0); }, *this);
     }
     const int k0 = row_start[lo], k1 = row_start[hi];
     std::copy_n(found.begin(), used, partner.begin() + k0);
     std::copy_n(found_image.begin(), used, image.begin() + k0);
     // History starts at zero and is carried over below where the pair was listed before.
-    each_pair_array(*this, [k0, k1](auto& a, PairRole role) {
-      if (role != PairRole::list)
+    each_pair_array([k0, k1](PairRole role, bool used, auto& a) {
+      if (role != PairRole::list && used)
         std::fill(a.begin() + k0, a.begin() + k1,
                   zero_of<typename std::remove_reference_t<decltype(a)>::value_type>());
-    });
+    }, *this);
+    const auto carry_over = [this](int a, int o) {
+      each_pair_array([a, o](PairRole role, bool used, auto& now, auto& before) {
+        if (is_history(role) && used) now[a] = before[o];
+      }, *this, old_);
+    };
     for (std::size_t i = lo; i < hi; ++i) {
       const int b = row_start[i], e = row_start[i + 1];
       std::fill(row.begin() + b, row.begin() + e, static_cast<int>(i));
@@ -229,12 +242,8 @@ void NeighbourList::rebuild(Particles& p) {
       int o = old_start_[i];
       const int oe = old_start_[i + 1];
       for (int a = b; a < e && o < oe; ++a) {
-        while (o < oe && old_partner_[o] < partner[a]) ++o;
-        if (o < oe && old_partner_[o] == partner[a]) {
-          shear[a] = old_shear_[o];
-          rolling_spring[a] = old_rolling_spring_[o];
-          touching[a] = old_touching_[o];
-        }
+        while (o < oe && old_.partner[o] < partner[a]) ++o;
+        if (o < oe && old_.partner[o] == partner[a]) carry_over(a, o);
       }
     }
   }
@@ -271,33 +280,36 @@ void NeighbourList::renumber(const std::vector<int>& order) {
   for (std::size_t k = 0; k < npairs; ++k)
     if (touching[k]) ++start[renamed(k).first + 1];
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<int> fill(start.begin(), start.end() - 1), new_partner(start[n]);
-  std::vector<Vec3> new_shear(start[n]), new_rolling_spring(start[n]);
-  std::vector<std::uint8_t> new_touching(start[n]);
+  // The touching pairs' history in the new numbering, each row sorted by partner as the rebuild's
+  // merge expects.
+  ListedPairs kept(keeps_rolling_spring);
+  kept.partner.resize(start[n]);
+  each_pair_array([m = start[n]](PairRole role, bool used, auto& a) {
+    if (is_history(role) && used) a.resize(m);
+  }, kept);
+  std::vector<int> fill(start.begin(), start.end() - 1);
   for (std::size_t k = 0; k < npairs; ++k) {
     if (!touching[k]) continue;
     const auto [i, j] = renamed(k);
     const int a = fill[i]++;
-    new_partner[a] = j;
-    // The spring is the displacement of i relative to j: seen from the other side it flips.
-    // So does the rolling torque, M_r of (omega_i - omega_j).
+    kept.partner[a] = j;
     const bool same_side = i == new_index[row[k]];
-    new_shear[a] = same_side ? shear[k] : Vec3(-shear[k]);
-    new_rolling_spring[a] = same_side ? rolling_spring[k] : Vec3(-rolling_spring[k]);
-    new_touching[a] = touching[k];
+    each_pair_array([a, k, same_side](PairRole role, bool used, auto& now, auto& out) {
+      if (is_history(role) && used)
+        out[a] = role == PairRole::history_flips && !same_side ? opposite(now[k]) : now[k];
+    }, *this, kept);
   }
-  // Rows sorted by partner, as rebuild's merge expects.
   for (std::size_t i = 0; i < n; ++i)
-    sort_row(new_partner.data(), start[i], start[i + 1], [&](std::size_t c) {
-      std::swap(new_shear[c - 1], new_shear[c]);
-      std::swap(new_rolling_spring[c - 1], new_rolling_spring[c]);
-      std::swap(new_touching[c - 1], new_touching[c]);
+    sort_row(kept.partner.data(), start[i], start[i + 1], [&kept](std::size_t c) {
+      each_pair_array([c](PairRole role, bool used, auto& a) {
+        if (is_history(role) && used) std::swap(a[c - 1], a[c]);
+      }, kept);
     });
   row_start.swap(start);
-  partner.swap(new_partner);
-  shear.swap(new_shear);
-  rolling_spring.swap(new_rolling_spring);
-  touching.swap(new_touching);
+  partner.swap(kept.partner);
+  each_pair_array([](PairRole role, bool, auto& now, auto& out) {
+    if (is_history(role)) now.swap(out);
+  }, *this, kept);
 }
 
 int NeighbourList::first_hit_below(const Particles& p, double x, double z) const {

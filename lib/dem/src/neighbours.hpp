@@ -1,6 +1,6 @@
 // Neighbour search: a cell grid builds a Verlet list (pairs i < j within contact distance + skin),
 // rebuilt when some particle has moved more than half the skin. Each listed pair carries its
-// contact history (the tangential spring) across rebuilds.
+// contact history (its springs) across rebuilds and renumberings.
 #pragma once
 
 #include "particles.hpp"
@@ -16,9 +16,66 @@ struct Domain {
   bool periodic;  // along z
 };
 
-class NeighbourList {
+// The arrays with one entry per listed pair, and the one declaration of what a rebuild, a
+// renumbering and the checkpoint do to each (each_pair_array). Apart from the list, so that the
+// last build's arrays (where the next rebuild finds the history) and a renumbered list are the
+// same struct as the list's own: an array added here is carried by all of them.
+struct ListedPairs {
+  explicit ListedPairs(bool keeps_rolling_spring = false) : keeps_rolling_spring(keeps_rolling_spring) {}
+
+  std::vector<int> row;      // i of each pair, so that a pass over pairs needs no row loop
+  std::vector<int> partner;
+  std::vector<std::int8_t> image;  // z shift of j in units of L (periodic slice), -1, 0 or 1
+  std::vector<Vec3> shear;         // tangential spring displacement of the pair (Eq. 10)
+  // EPSD2's rolling spring torque M_r of the pair (contact_law.hpp epsd2_torque), i's partner
+  // meets +M_r; empty unless the scene rolls by epsd2.
+  std::vector<Vec3> rolling_spring;
+  std::vector<std::uint8_t> touching;
+  // What the pair does to its partner j, stored at the pair and gathered after the pair pass
+  // (forces.cpp); pairs not in contact hold zeros. Stored at the pair, each thread writes only its
+  // own rows: stored where j gathers them, a mixed bed's pairs would interleave the threads'
+  // writes on shared cache lines (that cost a flowing 8000-particle slice its second thread's
+  // gain). What it does to i is summed per row within the pass (pair_kernel.hpp).
+  std::vector<Vec3> partner_force;
+  std::vector<Vec3> partner_torque;
+  std::vector<double> partner_rolling;
+  // Transposed rows: in_start[j] .. in_start[j+1]-1 list, through in_pair, the pairs whose partner
+  // is j, in pair order, so that every particle's sum comes out in one order for any thread count.
+  std::vector<int> in_pair;
+  // Whether the scene rolls by EPSD2. Without it rolling_spring stays empty rather than a zero
+  // per pair that every rebuild would size, zero and carry over.
+  bool keeps_rolling_spring;
+
+  // What a rebuild does to a per-pair array: fills it from the search (the list itself), carries
+  // it over from the last build where the pair was listed (the contact history), or zeroes it
+  // (what the last pass gave the partner). Renumbering keeps the touching pairs' history; where
+  // a pair's particles trade places (the new i < j is the old j), a history that is i's relative
+  // to j flips sign (a spring: the displacement, or the torque, of i against j), a flag is kept.
+  enum class PairRole { list, history_flips, history_kept, output };
+  static constexpr bool is_history(PairRole r) {
+    return r == PairRole::history_flips || r == PairRole::history_kept;
+  }
+  // Every per-pair array, listed once: fn(role, used, the array of nl, the same array of each of
+  // more), `used` false for an array the scene has no use for, which stays empty. The rebuild
+  // sizes, zeroes and merges by this list, renumber gathers, flips and sorts by it, and the
+  // checkpoint stores and checks by it (checkpoint.cpp): a history array added here is one line.
+  template <class F, class L, class... More> static void each_pair_array(F&& fn, L& nl, More&... more) {
+    fn(PairRole::list, true, nl.row, more.row...);
+    fn(PairRole::list, true, nl.partner, more.partner...);
+    fn(PairRole::list, true, nl.image, more.image...);
+    fn(PairRole::list, true, nl.in_pair, more.in_pair...);
+    fn(PairRole::history_flips, true, nl.shear, more.shear...);
+    fn(PairRole::history_flips, nl.keeps_rolling_spring, nl.rolling_spring, more.rolling_spring...);
+    fn(PairRole::history_kept, true, nl.touching, more.touching...);
+    fn(PairRole::output, true, nl.partner_force, more.partner_force...);
+    fn(PairRole::output, true, nl.partner_torque, more.partner_torque...);
+    fn(PairRole::output, true, nl.partner_rolling, more.partner_rolling...);
+  }
+};
+
+class NeighbourList : public ListedPairs {
  public:
-  NeighbourList(const Domain& domain, double max_diameter_m, double skin_m);
+  NeighbourList(const Domain& domain, double max_diameter_m, double skin_m, bool keeps_rolling_spring = false);
 
   // True when a particle moved more than skin/2 since the last build (cheap: one pass).
   bool needs_rebuild(const Particles& p) const;
@@ -48,44 +105,9 @@ class NeighbourList {
 
   // Row i holds pairs row_start[i] .. row_start[i+1]-1 with partners j > i, sorted by j.
   std::vector<int> row_start;
-  std::vector<int> row;      // i of each pair, so that a pass over pairs needs no row loop
-  std::vector<int> partner;
-  std::vector<std::int8_t> image;  // z shift of j in units of L (periodic slice), -1, 0 or 1
-  std::vector<Vec3> shear;         // tangential spring displacement of the pair (Eq. 10)
-  // EPSD2's rolling spring torque M_r of the pair (contact_law.hpp epsd2_torque), i's partner
-  // meets +M_r; zero unless the scene rolls by epsd2.
-  std::vector<Vec3> rolling_spring;
-  std::vector<std::uint8_t> touching;
-  // What the pair does to its partner j, stored at the pair and gathered after the pair pass
-  // (forces.cpp); pairs not in contact hold zeros. Stored at the pair, each thread writes only its
-  // own rows: stored where j gathers them, a mixed bed's pairs would interleave the threads'
-  // writes on shared cache lines (that cost a flowing 8000-particle slice its second thread's
-  // gain). What it does to i is summed per row within the pass (pair_kernel.hpp).
-  std::vector<Vec3> partner_force;
-  std::vector<Vec3> partner_torque;
-  std::vector<double> partner_rolling;
-  // Transposed rows: in_start[j] .. in_start[j+1]-1 list, through in_pair, the pairs whose partner
-  // is j, in pair order, so that every particle's sum comes out in one order for any thread count.
-  std::vector<int> in_start;
-  std::vector<int> in_pair;
+  std::vector<int> in_start;  // see ListedPairs::in_pair
 
   std::size_t pairs() const { return partner.size(); }
-
-  // What a rebuild does to a per-pair array: fills it from the search (the list itself), carries
-  // it over from the last build where the pair was listed (the contact history), or zeroes it
-  // (what the last pass gave the partner).
-  enum class PairRole { list, history, output };
-  // Every array with one entry per listed pair, listed once: the rebuild sizes them by it and
-  // zeroes the outputs, the checkpoint stores and checks them (checkpoint.cpp). The history's
-  // carry-over (rebuild, renumber) names its arrays itself: a spring flips sign with the pair.
-  template <class N, class F> static void each_pair_array(N& nl, F&& fn) {
-    fn(nl.row, PairRole::list); fn(nl.partner, PairRole::list); fn(nl.image, PairRole::list);
-    fn(nl.in_pair, PairRole::list);
-    fn(nl.shear, PairRole::history); fn(nl.rolling_spring, PairRole::history);
-    fn(nl.touching, PairRole::history);
-    fn(nl.partner_force, PairRole::output); fn(nl.partner_torque, PairRole::output);
-    fn(nl.partner_rolling, PairRole::output);
-  }
 
  private:
   void bin(const Particles& p);
@@ -100,10 +122,9 @@ class NeighbourList {
   std::vector<Vec3> x_at_build_;
   long rebuilds_ = 0;
   int threads_ = 1;
-  // Last build's rows, kept to carry the contact history into the new ones.
-  std::vector<int> old_start_, old_partner_;
-  std::vector<Vec3> old_shear_, old_rolling_spring_;
-  std::vector<std::uint8_t> old_touching_;
+  // Last build's rows and arrays, kept to carry the contact history into the new ones.
+  std::vector<int> old_start_;
+  ListedPairs old_;
 };
 
 }  // namespace scaleup::dem

@@ -42,7 +42,8 @@ struct ContactList {
   std::vector<double> own_rolling;
   std::vector<Vec3> row_force, row_torque;
   std::vector<double> row_rolling;
-  void grow(int pairs, int rows) {
+  // new_rolling_spring only for a pass that keeps EPSD2's springs (the others leave it empty).
+  void grow(int pairs, int rows, bool rolling_spring) {
     if (touch.size() < static_cast<std::size_t>(pairs)) {
       touch.resize(pairs);
       pair.resize(pairs);
@@ -54,9 +55,10 @@ struct ContactList {
       their_force.resize(pairs);
       their_torque.resize(pairs);
       new_shear.resize(pairs);
-      new_rolling_spring.resize(pairs);
       own_rolling.resize(pairs);
     }
+    if (rolling_spring && new_rolling_spring.size() < static_cast<std::size_t>(pairs))
+      new_rolling_spring.resize(pairs);
     if (row_force.size() < static_cast<std::size_t>(rows)) {
       row_force.resize(rows);
       row_torque.resize(rows);
@@ -104,7 +106,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   // gave its partner (rare, so that branch is predicted). Split so, the distance test runs 8
   // pairs an instruction where the scalar loop waited on each gather in turn.
   const int k_lo = nl.row_start[lo], k_hi = nl.row_start[hi];
-  contacts.grow(k_hi - k_lo, hi - lo);
+  contacts.grow(k_hi - k_lo, hi - lo, RollingSpring);
   std::uint8_t* touch = contacts.touch.data();  // by k - k_lo
   int* list = contacts.pair.data();
   int* list_i = contacts.pair_i.data();  // the pairs' particles, compressed with them

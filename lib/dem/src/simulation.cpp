@@ -44,7 +44,8 @@ double skin_of(const Scene& s, double dt) {
 Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
     : scene(s),
       plan(plan_time_step(s)),
-      neighbours(domain_of(s), s.particle_size.max_m(), skin_of(s, plan.time_step_s)),
+      neighbours(domain_of(s), s.particle_size.max_m(), skin_of(s, plan.time_step_s),
+                 s.rolling_model == RollingModel::epsd2),
       particle_contact(contact_constants(s.particle, s.particle, s.normal_model)),
       wall_contact(contact_constants(s.particle, s.wall, s.normal_model)),
       domain(domain_of(s)),

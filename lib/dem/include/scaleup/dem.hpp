@@ -362,10 +362,12 @@ class Simulation {
 // standard library and InputError (a fuzzer compiles it alone). Format 8 stores the arrays in
 // the order of their declarations (each_particle_array, each_pair_array) and no scratch arrays.
 // Format 9 adds the pairs' EPSD2 rolling springs, an array every pair list has (zeros unless the
-// scene rolls by epsd2), so a format 8 file's pair arrays would be misread.
+// scene rolls by epsd2), so a format 8 file's pair arrays would be misread. Format 10 stores that
+// array empty unless the scene rolls by epsd2 (it is kept only then), which a format 9 reader
+// would call damaged and which a format 9 file, read as format 10, would hold stale.
 
 struct CheckpointHeader {
-  static constexpr std::uint32_t current_format = 9;
+  static constexpr std::uint32_t current_format = 10;
   std::uint32_t format = 0;
   std::size_t header_size = 0;      // bytes before the payload
   std::uint64_t payload_size = 0;
