@@ -64,6 +64,15 @@ double normal_damping(double restitution, NormalModel model);
 // material and one wall material the wall's values describe the particle-wall pair.
 ContactConstants contact_constants(const Material& a, const Material& b, NormalModel model);
 
+// How far beyond touching the law acts, as a gap between the two surfaces (m): zero for every
+// sub-model here, each of which acts only while the spheres overlap. The neighbour list lists
+// pairs within contact distance plus this plus the skin, and the pair pass computes the pairs
+// within contact distance plus this (neighbours.cpp, pair_kernel.hpp, the periodic slice's skin in
+// simulation.cpp): a sub-model that acts across a gap, a liquid bridge up to its rupture distance,
+// declares it here and is handed those pairs, as long as it (not Hertz's spring, which needs an
+// overlap) is what acts at a negative overlap.
+inline constexpr double reach_beyond_contact_m = 0.0;
+
 // Which rolling term a pass compiles in: type A sums a moment per particle that the kick applies
 // (it must see the whole step's spin to stop it without reversing it); cdt and epsd2 are torques
 // per contact, epsd2's with a history (a spring per pair and wall contact).

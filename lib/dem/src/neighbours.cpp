@@ -1,4 +1,5 @@
 #include "neighbours.hpp"
+#include "contact_law.hpp"
 #include "team_split.hpp"
 
 #include <omp.h>
@@ -32,7 +33,7 @@ NeighbourList::NeighbourList(const Domain& domain, double max_diameter_m, double
     : ListedPairs(keeps_rolling_spring),
       domain_(domain),
       skin_m_(skin_m),
-      cutoff_m_(max_diameter_m + skin_m),
+      cutoff_m_(max_diameter_m + reach_beyond_contact_m + skin_m),
       old_(keeps_rolling_spring) {
   if (domain.periodic && domain.length_m < 2.0 * cutoff_m_)
     throw std::invalid_argument("periodic slice shorter than two contact distances");
@@ -129,7 +130,8 @@ void NeighbourList::rebuild(Particles& p) {
     if (role != PairRole::output) now.swap(before);
   }, *this, old_);
 
-  const double skin = skin_m_;
+  // Listed beyond contact distance: as far as the law acts there (contact_law.hpp), plus the skin.
+  const double margin = reach_beyond_contact_m + skin_m_;
   const double L = domain_.length_m;
   const bool periodic = domain_.periodic;
   const int nx = nx_, ny = ny_, nz = nz_;
@@ -176,7 +178,7 @@ void NeighbourList::rebuild(Particles& p) {
           for (int k = cell_start[cell]; k < k_end; ++k) {
             const int j = items[k];
             const bool later = j > i;
-            const double reach = ri + radius[j] + skin;
+            const double reach = ri + radius[j] + margin;
             for (int s = s_lo; s <= s_hi; ++s) {
               Vec3 d = xi - x[j];
               d.z() -= s * L;  // image of j shifted by s L: x_j + s L
@@ -314,7 +316,7 @@ void NeighbourList::renumber(const std::vector<int>& order) {
 
 int NeighbourList::first_hit_below(const Particles& p, double x, double z) const {
   if (p.size() == 0 || cell_start_.empty()) return -1;
-  const double r_max = 0.5 * (cutoff_m_ - skin_m_);
+  const double r_max = 0.5 * (cutoff_m_ - skin_m_ - reach_beyond_contact_m);
   const double reach = r_max + 0.5 * skin_m_;  // particles moved up to skin/2 since binning
   const double L = domain_.length_m;
   if (domain_.periodic) z -= L * std::floor(z / L);

@@ -124,7 +124,8 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     const int i = row[k], j = partner[k];
     V3 d = load(x, i) - load(x, j);
     if constexpr (Periodic) d.z -= image[k] * length;
-    const double reach = radius_of(i) + radius_of(j);
+    // Where the law acts, which it declares (contact_law.hpp); the sum is exact while that is 0.
+    const double reach = radius_of(i) + radius_of(j) + reach_beyond_contact_m;
     touch[k - k_lo] = dot(d, d) < reach * reach;
     dx[k - k_lo] = d.x, dy[k - k_lo] = d.y, dz[k - k_lo] = d.z;
   }

@@ -26,15 +26,16 @@ Domain domain_of(const Scene& s) {
 // rebuilt every 2.4 steps in Table 2's 40 cm plant slice, 6 in a 10 cm one. Twelve steps of
 // travel at that speed, kept within 0.1-0.5 d, was fastest in both (bench/bench_skin.cpp: 1.7x
 // and 1.2x over 0.1 d); a thicker skin lengthens every row of the list.
-// A periodic slice must stay two contact distances long (NeighbourList: one image of each
-// partner), so a narrow slice gets a thinner skin, never a refusal it need not have.
+// A periodic slice must stay two cutoffs long (NeighbourList: one image of each partner; a cutoff
+// is the contact distance, the law's reach beyond it and the skin), so a narrow slice gets a
+// thinner skin, never a refusal it need not have.
 double skin_of(const Scene& s, double dt) {
   const double d = s.particle_size.min_m();
   if (s.skin_fraction) return *s.skin_fraction * d;
   const double travel = 12.0 * std::sqrt(s.gravity_m_per_s2 * s.drum_diameter_m) * dt;
   double skin = std::clamp(travel, 0.1 * d, 0.5 * d);
   if (s.axial_boundary == AxialBoundary::periodic) {
-    const double room = 0.499 * s.drum_length_m - s.particle_size.max_m();
+    const double room = 0.499 * s.drum_length_m - s.particle_size.max_m() - reach_beyond_contact_m;
     if (room > 0.0) skin = std::min(skin, room);
   }
   return skin;
