@@ -8,6 +8,7 @@
 #include "liggghts_deck.hpp"
 #include "output_files.hpp"
 #include "scaleup/dem.hpp"
+#include "scaleup/rolling_model_names.hpp"
 #include "scaleup/scaling.hpp"
 #include "simulate_run.hpp"
 
@@ -49,10 +50,11 @@ void run_export_liggghts(const ExportOptions& o) {
                      ": must be >= 0 and at most 1e12");
   deck.bench_steps = o.bench_steps;
   // cdt and epsd2 are LIGGGHTS' own models: the deck runs the scene's, mu_r unchanged.
-  const bool own = scene.rolling_model != dem::RollingModel::epsd_type_a;
+  const dem::RollingModelNames rolling = dem::rolling_model_names(scene.rolling_model);
+  const bool own = rolling.liggghts_runs_it;
   if (own && o.rolling == "torque")
     throw InputError(std::string("--rolling = torque: the scene's rolling_model is ") +
-                     (scene.rolling_model == dem::RollingModel::cdt ? "cdt" : "epsd2") +
+                     std::string(rolling.scene_key) +
                      ", LIGGGHTS' own model, so its mu_r is written unchanged; leave --rolling out");
   if (o.rolling.empty())
     deck.rolling = own ? RollingTransfer::coefficient : RollingTransfer::torque;

@@ -1,6 +1,7 @@
 // Writing a scene as a LIGGGHTS 3.x deck (see liggghts_deck.hpp). Every line that carries a
 // scene value says which key it comes from; the header lists where the two codes' physics differ.
 #include "liggghts_deck.hpp"
+#include "scaleup/rolling_model_names.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -86,11 +87,12 @@ constexpr const char* differences = R"(#
 #   at mu_r R* |F_n|, no damping), its torque kept per contact as LIGGGHTS keeps it.
 )";
 
-// LIGGGHTS' model for the scene's: its own where scaleup runs it, else cdt for type A.
-const char* liggghts_rolling(const dem::Scene& s) {
-  return s.rolling_model == dem::RollingModel::epsd2 ? "epsd2" : "cdt";
+// LIGGGHTS' model for the scene's: its own where scaleup runs it, else cdt for type A (the
+// library's table of rolling models says which).
+std::string liggghts_rolling(const dem::Scene& s) {
+  return std::string(dem::rolling_model_names(s.rolling_model).liggghts);
 }
-bool same_rolling_model(const dem::Scene& s) { return s.rolling_model != dem::RollingModel::epsd_type_a; }
+bool same_rolling_model(const dem::Scene& s) { return dem::rolling_model_names(s.rolling_model).liggghts_runs_it; }
 
 std::string rolling_note(const dem::Scene& s, RollingTransfer how) {
   if (same_rolling_model(s))

@@ -2,6 +2,7 @@
 // counts it writes. Every Scene field is either written by liggghts_deck.cpp or named here, so
 // that an export never drops part of a scene without a word (issue 15).
 #include "liggghts_deck.hpp"
+#include "scaleup/rolling_model_names.hpp"
 
 #include <cmath>
 #include <cstdarg>
@@ -62,9 +63,10 @@ std::vector<std::string> deck_omissions(const dem::Scene& s, const DeckOptions& 
                          "9 constant sizes over mean +- 3 std (LIGGGHTS-PUBLIC templates take a "
                          "constant radius)",
                          d.mean_m * 1e3, d.std_m * 1e3));
-  if (s.rolling_model == dem::RollingModel::epsd_type_a)
-    out.push_back(std::string("rolling_model epsd_type_a (EDEM type A): approximated by "
-                              "LIGGGHTS' cdt with ") +
+  const dem::RollingModelNames rolling = dem::rolling_model_names(s.rolling_model);
+  if (!rolling.liggghts_runs_it)  // type A, the one model LIGGGHTS lacks
+    out.push_back("rolling_model " + std::string(rolling.scene_key) + " (EDEM type A): approximated by LIGGGHTS' " +
+                  std::string(rolling.liggghts) + " with " +
                   (o.rolling == RollingTransfer::torque
                        ? "2 x mu_r between particles (equal torque for equal spheres only)"
                        : "mu_r as given (half of type A's torque for equal spheres)"));

@@ -79,6 +79,8 @@ inline constexpr double reach_beyond_contact_m = 0.0;
 enum class Roll { none, type_a, cdt, epsd2 };
 // The models whose term is a torque per contact, which the passes put on the particles.
 constexpr bool rolls_by_torque(Roll r) { return r == Roll::cdt || r == Roll::epsd2; }
+// The models with a rolling spring per contact (ListedPairs::rolling_spring, the wall springs).
+constexpr bool rolls_by_spring(Roll r) { return r == Roll::epsd2; }
 
 // ---- The sub-models. -----------------------------------------------------------------------
 

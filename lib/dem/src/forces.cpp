@@ -7,6 +7,7 @@
 // count (bit-identical runs). Pairs and walls share one contact law (contact_law.hpp).
 #include "contact_law.hpp"
 #include "pair_kernel.hpp"
+#include "rolling_models.hpp"
 #include "simulation_impl.hpp"
 #include "team_split.hpp"
 
@@ -64,7 +65,7 @@ template <bool Friction, Roll Rolling>
 template <bool Friction, Roll Rolling, bool Periodic, bool EndWalls, bool Alike>
 void force_pass(Simulation::Impl& s, AfterForces after) {
   constexpr bool PairTorque = Friction || rolls_by_torque(Rolling);
-  constexpr bool RollingSpring = Rolling == Roll::epsd2;
+  constexpr bool RollingSpring = rolls_by_spring(Rolling);
   constexpr std::size_t block = 256;  // rows per block of the pair pass
   Particles& p = s.p;
   NeighbourList& nl = s.neighbours;
@@ -254,9 +255,7 @@ void Simulation::Impl::compute_forces(AfterForces after) {
   const bool friction = !skip.friction || particle_contact.friction > 0.0 || wall_contact.friction > 0.0;
   Roll roll = Roll::none;
   if (!skip.rolling || particle_contact.rolling > 0.0 || wall_contact.rolling > 0.0)
-    roll = scene.rolling_model == RollingModel::cdt     ? Roll::cdt
-           : scene.rolling_model == RollingModel::epsd2 ? Roll::epsd2
-                                                        : Roll::type_a;
+    roll = rolling_model_row(scene.rolling_model).term;
   const bool periodic = domain.periodic;
   const bool end_walls = !periodic || !skip.end_walls;
   const bool alike = all_alike(p);

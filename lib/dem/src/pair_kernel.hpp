@@ -76,7 +76,7 @@ template <bool Friction, Roll Rolling, bool Periodic, bool Alike>
 PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, NeighbourList& nl, double length,
                              double dt, int lo, int hi, ContactList& contacts) {
   constexpr bool PairTorque = Friction || rolls_by_torque(Rolling);
-  constexpr bool RollingSpring = Rolling == Roll::epsd2;
+  constexpr bool RollingSpring = rolls_by_spring(Rolling);
   // The loop's constants as a local copy: through the reference, any of the loop's stores could
   // alias them, and each would be read again after every store.
   const ContactConstants law = c;

@@ -1,4 +1,5 @@
 // Reading a scene file (issue #3, Scene): every quantity with its unit, every bad key named.
+#include "rolling_models.hpp"
 #include "scaleup/dem.hpp"
 #include "scaleup/scaling.hpp"
 
@@ -10,6 +11,22 @@
 #include <numeric>
 
 namespace scaleup::dem {
+
+RollingModelNames rolling_model_names(RollingModel model) { return rolling_model_row(model).names; }
+
+namespace {
+// The scene key's value, by the table's names; a value not there is refused naming them all.
+RollingModel rolling_model_named(const InputObject& in, const std::string& name) {
+  std::string choices;
+  for (std::size_t k = 0; k < std::size(rolling_models); ++k) {
+    const RollingModelRow& row = rolling_models[k];
+    if (row.names.scene_key == name) return row.model;
+    choices += std::string(k == 0 ? "" : k + 1 < std::size(rolling_models) ? ", " : " or ") + "\"" +
+               std::string(row.names.scene_key) + "\"";
+  }
+  in.fail("rolling_model", "expected " + choices);
+}
+}  // namespace
 
 double SizeDistribution::min_m() const {
   switch (kind) {
@@ -241,11 +258,7 @@ Scene read_scene(const nlohmann::json& scene_json) {
   s.particle = read_material(in.object("material"), Material{}, true);
   s.wall = in.has("wall") ? read_material(in.object("wall"), s.particle, false) : s.particle;
   s.wall.density_kg_per_m3 = s.particle.density_kg_per_m3;
-  const std::string rolling = in.optional_text("rolling_model").value_or("epsd_type_a");
-  if (rolling == "epsd_type_a") s.rolling_model = RollingModel::epsd_type_a;
-  else if (rolling == "cdt") s.rolling_model = RollingModel::cdt;
-  else if (rolling == "epsd2") s.rolling_model = RollingModel::epsd2;
-  else in.fail("rolling_model", "expected \"epsd_type_a\", \"cdt\" or \"epsd2\"");
+  if (const auto rolling = in.optional_text("rolling_model")) s.rolling_model = rolling_model_named(in, *rolling);
   const std::string normal = in.optional_text("normal_model").value_or("hertz_edem");
   if (normal == "hertz_edem") s.normal_model = NormalModel::hertz_edem;
   else if (normal == "hertz_no_tension") s.normal_model = NormalModel::hertz_no_tension;

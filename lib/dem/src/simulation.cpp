@@ -4,6 +4,7 @@
 // the contact force, so an elastic collision returns its energy to O(dt^2) (tests/dem), and it
 // needs one force pass per step. The damping and the tangential spring see the half-step
 // velocity, as in LIGGGHTS, which keeps the scheme explicit.
+#include "rolling_models.hpp"
 #include "simulation_impl.hpp"
 #include "team_split.hpp"
 
@@ -46,7 +47,7 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
     : scene(s),
       plan(plan_time_step(s)),
       neighbours(domain_of(s), s.particle_size.max_m(), skin_of(s, plan.time_step_s),
-                 s.rolling_model == RollingModel::epsd2),
+                 rolls_by_spring(rolling_model_row(s.rolling_model).term)),
       particle_contact(contact_constants(s.particle, s.particle, s.normal_model)),
       wall_contact(contact_constants(s.particle, s.wall, s.normal_model)),
       domain(domain_of(s)),
@@ -68,7 +69,7 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
   wall_shear.assign(n, Vec3::Zero());
   const bool end_walls = !domain.periodic || !s.skip.end_walls;
   if (end_walls) end_shear.assign(n, Vec3::Zero());
-  if (s.rolling_model == RollingModel::epsd2) {
+  if (rolls_by_spring(rolling_model_row(s.rolling_model).term)) {
     wall_rolling_spring.assign(n, Vec3::Zero());
     if (end_walls) end_rolling_spring.assign(n, Vec3::Zero());
   }
@@ -102,7 +103,7 @@ void Simulation::Impl::drift(double h) {
 void Simulation::Impl::kick_range(double h, std::size_t lo, std::size_t hi) {
   const double g = scene.gravity_m_per_s2;
   // Only type A leaves its moment to the kick; cdt is a torque already in p.torque.
-  const bool rolling = scene.rolling_model == RollingModel::epsd_type_a &&
+  const bool rolling = rolling_model_row(scene.rolling_model).term == Roll::type_a &&
                        (particle_contact.rolling > 0.0 || wall_contact.rolling > 0.0 || !scene.skip.rolling);
   // Plain pointers, held by value: through `p` the compiler must reload each array's address
   // after every store, and the loop would not vectorise.
