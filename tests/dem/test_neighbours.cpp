@@ -1,7 +1,11 @@
 // The Verlet list (lib/dem/src/neighbours.cpp) against a brute-force search over all pairs: the
 // same pairs and images, rows in the order the passes rely on, the transposed rows, the contact
-// history carried across a rebuild, and every contact listed until the next rebuild is due.
+// history carried across a rebuild, and every contact listed until the next rebuild is due. Then
+// the history through a renumbering (each_pair_array's roles: springs flip, flags are kept) and
+// the rolling springs kept only by a scene that uses them.
 #include "../../lib/dem/src/neighbours.hpp"  // lib/dem internals
+#include "../../lib/dem/src/simulation_impl.hpp"
+#include "scenes.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -151,4 +155,103 @@ TEST_CASE("every contact is listed until a particle has moved half the skin, and
   }
   CHECK(carried == springs.size());
   CHECK(wrong == 0);
+}
+
+namespace {
+
+// Three spheres in a row along x: 0-1 and 1-2 touch, 0-2 is listed (within the skin) but apart;
+// each pair's springs are set to values that name it, as a force pass would leave them.
+struct Row3 {
+  Particles p;
+  NeighbourList nl{Domain{0.05, 0.01, false}, 2e-3, 2e-3, true};
+};
+Row3 three_in_a_row() {
+  Row3 s;
+  s.p.resize(3);
+  for (int i = 0; i < 3; ++i) {
+    s.p.x[i] = Vec3(1.9e-3 * i, 0.0, 0.005);
+    s.p.radius[i] = 1e-3;
+    s.p.set_mass(i, 1.0);
+  }
+  s.nl.rebuild(s.p);
+  for (std::size_t k = 0; k < s.nl.pairs(); ++k) {
+    const int i = s.nl.row[k], j = s.nl.partner[k];
+    s.nl.touching[k] = j == i + 1;
+    s.nl.shear[k] = 1e-6 * Vec3(i + 1, j + 1, 3.0);
+    s.nl.rolling_spring[k] = 1e-7 * Vec3(5.0, i + 1, j + 1);
+  }
+  return s;
+}
+
+// Where pair (i, j) of the list sits, or -1.
+int pair_at(const NeighbourList& nl, int i, int j) {
+  for (int k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k)
+    if (nl.partner[k] == j) return k;
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("renumbering keeps the touching pairs' history, their springs flipped where i and j trade places",
+          "[dem][neighbours][renumber]") {
+  const Row3 before = three_in_a_row();
+  REQUIRE(before.nl.pairs() == 3);
+  const int k01 = pair_at(before.nl, 0, 1), k12 = pair_at(before.nl, 1, 2);
+  REQUIRE(k01 >= 0);
+  REQUIRE(k12 >= 0);
+
+  SECTION("the same numbering: the same springs, the pair not touching dropped") {
+    Row3 s = before;
+    s.nl.renumber({0, 1, 2});
+    REQUIRE(s.nl.pairs() == 2);
+    CHECK(s.nl.row_start == std::vector<int>{0, 1, 2, 2});
+    CHECK(s.nl.partner == std::vector<int>{1, 2});
+    CHECK(s.nl.shear[0] == before.nl.shear[k01]);
+    CHECK(s.nl.rolling_spring[1] == before.nl.rolling_spring[k12]);
+    CHECK(s.nl.touching == std::vector<std::uint8_t>{1, 1});
+  }
+  SECTION("reversed: old pair (1, 2) is new (0, 1), seen from its other particle") {
+    Row3 s = before;
+    const std::vector<int> order{2, 1, 0};  // new particle k is old order[k]
+    s.nl.renumber(order);
+    REQUIRE(s.nl.pairs() == 2);
+    CHECK(s.nl.row_start == std::vector<int>{0, 1, 2, 2});
+    CHECK(s.nl.partner == std::vector<int>{1, 2});
+    CHECK(s.nl.shear[0] == Vec3(-before.nl.shear[k12]));
+    CHECK(s.nl.shear[1] == Vec3(-before.nl.shear[k01]));
+    CHECK(s.nl.rolling_spring[0] == Vec3(-before.nl.rolling_spring[k12]));
+    CHECK(s.nl.rolling_spring[1] == Vec3(-before.nl.rolling_spring[k01]));
+    CHECK(s.nl.touching == std::vector<std::uint8_t>{1, 1});
+    // The next rebuild, of the particles in the new numbering, carries that history to its pairs.
+    Particles p = s.p;
+    for (std::size_t k = 0; k < order.size(); ++k) p.x[k] = s.p.x[order[k]];
+    s.nl.rebuild(p);
+    REQUIRE(s.nl.pairs() == 3);
+    const int a = pair_at(s.nl, 0, 1), b = pair_at(s.nl, 1, 2), apart = pair_at(s.nl, 0, 2);
+    REQUIRE(a >= 0);
+    REQUIRE(b >= 0);
+    REQUIRE(apart >= 0);
+    CHECK(s.nl.shear[a] == Vec3(-before.nl.shear[k12]));
+    CHECK(s.nl.rolling_spring[b] == Vec3(-before.nl.rolling_spring[k01]));
+    CHECK(s.nl.touching[a] == 1);
+    CHECK(s.nl.touching[apart] == 0);
+    CHECK(s.nl.shear[apart] == Vec3::Zero());
+    CHECK(s.nl.rolling_spring[apart] == Vec3::Zero());
+  }
+}
+
+TEST_CASE("a scene that does not roll by epsd2 keeps no rolling springs", "[dem][neighbours][epsd2]") {
+  for (RollingModel model : {RollingModel::epsd_type_a, RollingModel::cdt, RollingModel::epsd2}) {
+    INFO("model " << static_cast<int>(model));
+    Scene scene = testing::dense_bed();
+    scene.axial_boundary = AxialBoundary::walls;  // end walls too
+    scene.rolling_model = model;
+    Simulation::Impl s(scene, fill_drum(scene));
+    s.run(200);
+    REQUIRE(s.neighbours.pairs() > 0);
+    const bool epsd2 = model == RollingModel::epsd2;
+    CHECK(s.neighbours.rolling_spring.size() == (epsd2 ? s.neighbours.pairs() : 0));
+    CHECK(s.wall_rolling_spring.size() == (epsd2 ? s.p.size() : 0));
+    CHECK(s.end_rolling_spring.size() == (epsd2 ? s.p.size() : 0));
+  }
 }

@@ -2,8 +2,8 @@
 // in contact_law.hpp, which the wall pass calls too) against the law written again here from the
 // paper's equations, scalar, on Eigen vectors, with branches, on random contacts: per-particle
 // forces, torques and rolling moments, the springs left in the list, the touching bits, the
-// history forgotten when a contact ends; every compiled-in variant the force pass dispatches to,
-// both normal models. Built with the library's flags (tests/CMakeLists.txt), so that this is the
+// history forgotten when a contact ends; every compiled-in variant the force pass dispatches to
+// (EPSD2's with its rolling springs), both normal models. Built with the library's flags (tests/CMakeLists.txt), so that this is the
 // code the engine runs: on a CPU with AVX-512 that includes the compress-store listing of the
 // touching pairs, elsewhere the scalar listing.
 #include "../../lib/dem/src/pair_kernel.hpp"  // lib/dem internals
@@ -26,19 +26,20 @@ constexpr double dt = 1e-5;
 // overlap between -2 % (listed, not touching) and 5 % of a radius, no other pair closer than
 // that; random velocities (0.5 m/s), spins (50 rad/s), end-of-step velocities, springs on 70 %
 // of the contacts (the rest begin in this pass) and stale partner shares on some listed pairs
-// that no longer touch (the pass must forget them).
+// that no longer touch (the pass must forget them); with rolling springs (epsd2), a rolling
+// torque on the same contacts, up to about twice the cap, so that some are held at it.
 struct Setup {
   Particles p;
   NeighbourList nl{Domain{0.05, length, true}, 2.8e-3, 0.4e-3};
 };
 
-Setup random_contacts(double spread, bool periodic, std::uint64_t seed) {
+Setup random_contacts(double spread, bool periodic, std::uint64_t seed, bool rolling_springs = false) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> g(0.0, 1.0);
   const auto direction = [&] { return Vec3(g(rng), g(rng), g(rng)).normalized(); };
   Setup s;
-  if (!periodic) s.nl = NeighbourList(Domain{0.05, length, false}, 2.8e-3, 0.4e-3);
+  s.nl = NeighbourList(Domain{0.05, length, periodic}, 2.8e-3, 0.4e-3, rolling_springs);
   const std::size_t n = 600;
   std::vector<Vec3> x;
   std::vector<double> radius;
@@ -86,6 +87,8 @@ Setup random_contacts(double spread, bool periodic, std::uint64_t seed) {
       nl.partner_force[k] = Vec3(g(rng), g(rng), g(rng));
       nl.partner_torque[k] = Vec3(g(rng), g(rng), g(rng));
       nl.partner_rolling[k] = u(rng);
+      // The cap mu_r R* |F_n| is about 1e-6 N m at the deepest overlaps here.
+      if (rolling_springs) nl.rolling_spring[k] = 2e-6 * u(rng) * direction();
     }
   }
   return s;
@@ -145,17 +148,32 @@ double largest(const std::vector<Vec3>& a) {
 }
 
 struct Coverage {
-  long contacts = 0, began = 0, ended = 0, clamped = 0, sliding = 0;
+  long contacts = 0, began = 0, ended = 0, clamped = 0, sliding = 0, mobilised = 0;
 };
+
+// EPSD2's rolling spring (Ai et al. 2011 Sec. 2.2.3 as LIGGGHTS 3.8 rolling_model_epsd2.h runs
+// it): M_r += k_r (spin less its part along n) dt with k_r = S_t R*^2, then held at mu_r R* |F_n|.
+// Returns whether it was held (fully mobilised).
+bool epsd2(const ContactConstants& c, double overlap, double r_red, double normal, const Vec3& spin,
+           const Vec3& n, Vec3& spring) {
+  const double k_r = 8.0 * c.shear_modulus * std::sqrt(r_red * overlap) * r_red * r_red;
+  spring += k_r * dt * (spin - spin.dot(n) * n);
+  const double cap = c.rolling * r_red * std::abs(normal);
+  if (spring.norm() <= cap) return false;
+  spring *= cap / spring.norm();
+  return true;
+}
 
 template <bool Friction, Roll Rolling, bool Periodic, bool Alike>
 Coverage compare(const ContactConstants& c, const Setup& setup) {
-  constexpr bool PairTorque = Friction || Rolling == Roll::cdt;
+  constexpr bool PairTorque = Friction || Rolling == Roll::cdt || Rolling == Roll::epsd2;
+  constexpr bool Springs = Rolling == Roll::epsd2;
   const Particles& p = setup.p;
   const std::size_t n = p.size();
   // The scalar reference, pair by pair.
   const NeighbourList& before = setup.nl;
   std::vector<Vec3> force(n, Vec3::Zero()), torque(n, Vec3::Zero()), shear = before.shear;
+  std::vector<Vec3> rolling_spring = before.rolling_spring;
   std::vector<double> rolling(n, 0.0);
   std::vector<std::uint8_t> touching(before.pairs());
   Coverage cover;
@@ -170,6 +188,7 @@ Coverage compare(const ContactConstants& c, const Setup& setup) {
     if (!now) {
       cover.ended += was;
       if (was) shear[k].setZero();
+      if (was && Springs) rolling_spring[k].setZero();
       continue;
     }
     ++cover.contacts;
@@ -195,6 +214,12 @@ Coverage compare(const ContactConstants& c, const Setup& setup) {
       const Vec3 tau = cdt(c.rolling, law.elastic, r_red, p.w[i] - p.w[j], nrm);
       torque[i] -= tau;
       torque[j] += tau;
+    }
+    if (Springs) {
+      // LIGGGHTS' pair epsd2: the relative spin and R*; i meets -M_r.
+      cover.mobilised += epsd2(c, overlap, r_red, law.normal, p.w[i] - p.w[j], nrm, rolling_spring[k]);
+      torque[i] -= rolling_spring[k];
+      torque[j] += rolling_spring[k];
     }
     if (Rolling == Roll::type_a) {
       rolling[i] += c.rolling * std::abs(law.normal) * ri;
@@ -230,14 +255,16 @@ Coverage compare(const ContactConstants& c, const Setup& setup) {
     if (Rolling == Roll::type_a) got_rolling[j] += nl.partner_rolling[k];
     if (!(touching[k] & 1))
       forgotten = forgotten && nl.shear[k] == Vec3::Zero() && nl.partner_force[k] == Vec3::Zero() &&
-                  nl.partner_torque[k] == Vec3::Zero() && nl.partner_rolling[k] == 0.0;
+                  nl.partner_torque[k] == Vec3::Zero() && nl.partner_rolling[k] == 0.0 &&
+                  (!Springs || nl.rolling_spring[k] == Vec3::Zero());
   }
 
   // Equal to rounding: the two compute the same law in other forms and orders (and with other
   // fused multiply-adds), so each sum may differ in its last bits, 1e-12 of the largest term here.
   const double f_tol = 1e-12 * largest(force), t_tol = 1e-12 * std::max(largest(torque), 1e-30);
   const double s_tol = 1e-12 * largest(shear);
-  long bad_force = 0, bad_torque = 0, bad_rolling = 0, bad_shear = 0, bad_bits = 0;
+  const double m_tol = Springs ? 1e-12 * largest(rolling_spring) : 0.0;
+  long bad_force = 0, bad_torque = 0, bad_rolling = 0, bad_shear = 0, bad_springs = 0, bad_bits = 0;
   double r_max = 0.0;
   for (double r : rolling) r_max = std::max(r_max, r);
   for (std::size_t i = 0; i < n; ++i) {
@@ -248,15 +275,17 @@ Coverage compare(const ContactConstants& c, const Setup& setup) {
   for (std::size_t k = 0; k < nl.pairs(); ++k) {
     bad_bits += nl.touching[k] != touching[k];
     if (Friction) bad_shear += (nl.shear[k] - shear[k]).norm() > s_tol;
+    if (Springs) bad_springs += (nl.rolling_spring[k] - rolling_spring[k]).norm() > m_tol;
   }
   INFO("contacts " << cover.contacts << ", began " << cover.began << ", ended " << cover.ended << ", clamped "
-                   << cover.clamped << ", sliding " << cover.sliding);
+                   << cover.clamped << ", sliding " << cover.sliding << ", mobilised " << cover.mobilised);
   CHECK(got_touching == cover.contacts);
   CHECK(got_worst == Approx(worst).epsilon(1e-12));
   CHECK(bad_force == 0);
   CHECK(bad_torque == 0);
   CHECK(bad_rolling == 0);
   CHECK(bad_shear == 0);
+  CHECK(bad_springs == 0);
   CHECK(bad_bits == 0);
   CHECK(forgotten);
   return cover;
@@ -295,5 +324,13 @@ TEST_CASE("the vectorised pair pass equals the scalar contact law on random cont
     const Setup walled = random_contacts(0.3, false, 9);
     compare<true, Roll::type_a, false, false>(c, walled);
     compare<true, Roll::cdt, false, true>(c, random_contacts(0.0, false, 13));
+    // EPSD2, its springs on the same contacts: some held at the cap, some not.
+    const Setup springs = random_contacts(0.3, true, 3, true);
+    const Coverage rolled = compare<true, Roll::epsd2, true, false>(c, springs);
+    compare<false, Roll::epsd2, true, false>(c, springs);
+    CHECK(rolled.mobilised > 30);
+    CHECK(rolled.mobilised < rolled.contacts - 30);
+    compare<true, Roll::epsd2, true, true>(c, random_contacts(0.0, true, 5, true));
+    compare<true, Roll::epsd2, false, false>(c, random_contacts(0.3, false, 9, true));
   }
 }
