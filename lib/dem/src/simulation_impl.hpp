@@ -1,4 +1,5 @@
-// The state behind dem::Simulation, shared by the files that step and observe it.
+// The state behind dem::Simulation, shared by the files that step and observe it, in parts that
+// each hold their own state: the wall contacts' history, the liquid and spray, the guards' figures.
 #pragma once
 
 #include "contact_law.hpp"
@@ -19,7 +20,57 @@ namespace scaleup::dem {
 // next step's first kick and drift (a run of steps with nothing to do between them).
 enum class AfterForces { nothing, kick, kick_and_drift };
 
-struct Simulation::Impl {
+// Wall contact history, one spring per particle and wall (a particle touches at most one end).
+struct WallHistory {
+  std::vector<Vec3> wall_shear;
+  std::vector<Vec3> end_shear;  // empty without end walls
+  // EPSD2's rolling spring torque at the drum wall and at an end wall (empty unless epsd2).
+  std::vector<Vec3> wall_rolling_spring;
+  std::vector<Vec3> end_rolling_spring;
+
+  template <class W, class F> static void each_array(W& w, F&& fn) {
+    fn(w.wall_shear, Sized::always); fn(w.end_shear, Sized::when_used);
+    fn(w.wall_rolling_spring, Sized::when_used); fn(w.end_rolling_spring, Sized::when_used);
+  }
+};
+
+// Liquid and spray (liquid.cpp, spray.cpp); the arrays all empty without a liquid model.
+struct LiquidState {
+  std::vector<double> liquid;        // kg held by each particle
+  std::vector<double> dry_mass;
+  std::vector<double> capacity;      // kg each can hold in its pores
+  // Scratch of one transfer pass, written whole before it is read: not state, so neither
+  // renumbered nor checkpointed.
+  std::vector<double> pair_flow;     // kg moved i -> j in a pair this step
+  std::vector<double> liquid_delta;  // kg each particle gives (-) or gets in its own row
+  double sprayed = 0.0;              // kg
+  double spray_target = 0.0;         // kg
+  double droplet_mass = 0.0;         // kg
+  double droplets_due = 0.0;         // fractional droplets carried between steps
+  long droplets = 0;
+  long supersaturated = 0;
+  std::optional<double> spray_end;
+  std::mt19937_64 spray_rng;
+  std::size_t next_nozzle = 0;
+  std::vector<int>* hit_log = nullptr;  // while recording a replay: droplet recipients
+
+  // The per-particle arrays (the scratch is not state).
+  template <class L, class F> static void each_array(L& l, F&& fn) {
+    fn(l.liquid, Sized::when_used); fn(l.dry_mass, Sized::when_used); fn(l.capacity, Sized::when_used);
+  }
+};
+
+// Guards' and observers' figures of the last force pass (no per-particle arrays).
+struct Guards {
+  double max_overlap_last = 0.0;   // delta / R_min, this pass
+  double max_overlap_seen = 0.0;
+  long touching_pairs = 0;
+  long wall_contacts = 0;
+};
+
+// The run's state: the particles, the list, the clock and the parts above, each with what it
+// declares of its arrays (each_particle_array composes them).
+struct Simulation::Impl : WallHistory, LiquidState, Guards {
   Scene scene;
   TimeStepPlan plan;
   Particles p;
@@ -35,42 +86,14 @@ struct Simulation::Impl {
   double rotation_start = 0.0;
   int thread_count = 1;
 
-  // Wall contact history, one spring per particle and wall (a particle touches at most one end).
-  std::vector<Vec3> wall_shear;
-  std::vector<Vec3> end_shear;
-  // EPSD2's rolling spring torque at the drum wall and at an end wall (empty unless epsd2).
-  std::vector<Vec3> wall_rolling_spring;
-  std::vector<Vec3> end_rolling_spring;
-
-  // Liquid (liquid.cpp, spray.cpp); all empty without a liquid model.
-  std::vector<double> liquid;        // kg held by each particle
-  std::vector<double> dry_mass;
-  std::vector<double> capacity;      // kg each can hold in its pores
-  // Scratch of one transfer pass, written whole before it is read: not state, so neither
-  // renumbered nor checkpointed.
-  std::vector<double> pair_flow;     // kg moved i -> j in a pair this step
-  std::vector<double> liquid_delta;  // kg each particle gives (-) or gets in its own row
-
-  // Every per-particle array of the run, listed once: the particles' own and those above.
-  // Renumbering in space and the checkpoint with its size checks derive from this list.
+  // Every per-particle array of the run, listed once: the particles' own and those of the parts
+  // above. Renumbering in space and the checkpoint with its size checks derive from this list.
   template <class S, class F> static void each_particle_array(S& s, F&& fn) {
     Particles::each_array(s.p, fn);
-    fn(s.wall_shear, Sized::always); fn(s.end_shear, Sized::when_used);
-    fn(s.wall_rolling_spring, Sized::when_used); fn(s.end_rolling_spring, Sized::when_used);
-    fn(s.liquid, Sized::when_used); fn(s.dry_mass, Sized::when_used);
-    fn(s.capacity, Sized::when_used);
+    WallHistory::each_array(s, fn);
+    LiquidState::each_array(s, fn);
   }
-  double sprayed = 0.0;              // kg
-  double spray_target = 0.0;         // kg
-  double droplet_mass = 0.0;         // kg
-  double droplets_due = 0.0;         // fractional droplets carried between steps
-  long droplets = 0;
-  long supersaturated = 0;
-  std::optional<double> spray_end;
-  std::mt19937_64 spray_rng;
   bool settling = false;
-  std::size_t next_nozzle = 0;
-  std::vector<int>* hit_log = nullptr;  // while recording a replay: droplet recipients
 
   std::optional<Replay> replay;         // scene.replay (replay.cpp)
   double kinetic_energy() const;       // translational + rotational (J)
@@ -80,12 +103,6 @@ struct Simulation::Impl {
   bool replaying() const {
     return replay && replay->status.phase == ReplayStatus::Phase::replaying;
   }
-
-  // Guards' and observers' figures of the last force pass.
-  double max_overlap_last = 0.0;   // delta / R_min, this pass
-  double max_overlap_seen = 0.0;
-  long touching_pairs = 0;
-  long wall_contacts = 0;
 
   // Set by a force pass that ran the next step's first kick and drift: the next step starts
   // from its rebuild test, whose verdict the pass left in rebuild_due.
