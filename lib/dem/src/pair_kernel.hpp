@@ -42,7 +42,8 @@ struct ContactList {
   std::vector<double> own_rolling;
   std::vector<Vec3> row_force, row_torque;
   std::vector<double> row_rolling;
-  void grow(int pairs, int rows) {
+  // new_rolling_spring only for a pass that keeps EPSD2's springs (the others leave it empty).
+  void grow(int pairs, int rows, bool rolling_spring) {
     if (touch.size() < static_cast<std::size_t>(pairs)) {
       touch.resize(pairs);
       pair.resize(pairs);
@@ -54,9 +55,10 @@ struct ContactList {
       their_force.resize(pairs);
       their_torque.resize(pairs);
       new_shear.resize(pairs);
-      new_rolling_spring.resize(pairs);
       own_rolling.resize(pairs);
     }
+    if (rolling_spring && new_rolling_spring.size() < static_cast<std::size_t>(pairs))
+      new_rolling_spring.resize(pairs);
     if (row_force.size() < static_cast<std::size_t>(rows)) {
       row_force.resize(rows);
       row_torque.resize(rows);
@@ -74,7 +76,7 @@ template <bool Friction, Roll Rolling, bool Periodic, bool Alike>
 PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, NeighbourList& nl, double length,
                              double dt, int lo, int hi, ContactList& contacts) {
   constexpr bool PairTorque = Friction || rolls_by_torque(Rolling);
-  constexpr bool RollingSpring = Rolling == Roll::epsd2;
+  constexpr bool RollingSpring = rolls_by_spring(Rolling);
   // The loop's constants as a local copy: through the reference, any of the loop's stores could
   // alias them, and each would be read again after every store.
   const ContactConstants law = c;
@@ -104,7 +106,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   // gave its partner (rare, so that branch is predicted). Split so, the distance test runs 8
   // pairs an instruction where the scalar loop waited on each gather in turn.
   const int k_lo = nl.row_start[lo], k_hi = nl.row_start[hi];
-  contacts.grow(k_hi - k_lo, hi - lo);
+  contacts.grow(k_hi - k_lo, hi - lo, RollingSpring);
   std::uint8_t* touch = contacts.touch.data();  // by k - k_lo
   int* list = contacts.pair.data();
   int* list_i = contacts.pair_i.data();  // the pairs' particles, compressed with them
@@ -122,7 +124,8 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     const int i = row[k], j = partner[k];
     V3 d = load(x, i) - load(x, j);
     if constexpr (Periodic) d.z -= image[k] * length;
-    const double reach = radius_of(i) + radius_of(j);
+    // Where the law acts, which it declares (contact_law.hpp); the sum is exact while that is 0.
+    const double reach = radius_of(i) + radius_of(j) + reach_beyond_contact_m;
     touch[k - k_lo] = dot(d, d) < reach * reach;
     dx[k - k_lo] = d.x, dy[k - k_lo] = d.y, dz[k - k_lo] = d.z;
   }
