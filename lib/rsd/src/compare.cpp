@@ -118,16 +118,8 @@ CollapseVerdict collapse_verdict(std::span<const std::vector<Curve>> scales,
       detail::fail("collapse verdict: scale " + std::to_string(i) + " has no curves");
     all.insert(all.end(), scales[i].begin(), scales[i].end());
   }
-  std::vector<double> grid = common_revolution_grid(all, criterion.grid_points);
-  if (criterion.from_revolution > grid.front()) {
-    const double from = criterion.from_revolution, to = grid.back();
-    if (!(from < to))
-      detail::fail("collapse verdict: the comparison starts at " + detail::number(from) +
-                   " rev, after the curves' common range ends at " + detail::number(to) + " rev");
-    for (std::size_t j = 0; j < grid.size(); ++j)
-      grid[j] = from + (to - from) * static_cast<double>(j) / static_cast<double>(grid.size() - 1);
-    grid.back() = to;
-  }
+  const std::vector<double> grid = common_revolution_grid_from(
+      all, criterion.from_revolution, criterion.grid_points, "collapse verdict");
   const std::size_t points = grid.size();
 
   std::vector<std::vector<double>> means;

@@ -98,6 +98,22 @@ std::vector<double> common_revolution_grid(std::span<const Curve> curves, std::s
   return grid;
 }
 
+std::vector<double> common_revolution_grid_from(std::span<const Curve> curves,
+                                                double from_revolution, std::size_t points,
+                                                const std::string& what) {
+  std::vector<double> grid = common_revolution_grid(curves, points);
+  if (!std::isfinite(from_revolution))
+    detail::fail(what + ": the window's start must be finite, got " + detail::number(from_revolution));
+  const double from = std::max(from_revolution, grid.front()), to = grid.back();
+  if (!(from < to))
+    detail::fail(what + ": the window starts at " + detail::number(from) +
+                 " rev, after the curves' common range ends at " + detail::number(to) + " rev");
+  for (std::size_t j = 0; j < points; ++j)
+    grid[j] = from + (to - from) * static_cast<double>(j) / static_cast<double>(points - 1);
+  grid.back() = to;
+  return grid;
+}
+
 Curve resample(const Curve& curve, std::span<const double> revolution_grid) {
   check_curve(curve, 2);
   if (revolution_grid.empty()) detail::fail("resample: empty revolution grid");

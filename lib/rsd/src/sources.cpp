@@ -23,17 +23,8 @@ SpreadSources spread_sources(std::span<const std::vector<Curve>> groups, double 
                    std::to_string(groups[g].size()) + " runs, group 0 has " + std::to_string(k));
     all.insert(all.end(), groups[g].begin(), groups[g].end());
   }
-  if (!std::isfinite(from_revolution))
-    detail::fail("spread sources: from_revolution must be finite, got " +
-                 detail::number(from_revolution));
-  std::vector<double> grid = common_revolution_grid(all, grid_points);
-  const double from = std::max(from_revolution, grid.front()), to = grid.back();
-  if (!(from < to))
-    detail::fail("spread sources: the window starts at " + detail::number(from) +
-                 " rev, after the runs' common range ends at " + detail::number(to) + " rev");
-  for (std::size_t j = 0; j < grid.size(); ++j)
-    grid[j] = from + (to - from) * static_cast<double>(j) / static_cast<double>(grid.size() - 1);
-  grid.back() = to;
+  const std::vector<double> grid =
+      common_revolution_grid_from(all, from_revolution, grid_points, "spread sources");
 
   std::vector<ReplicateBand> bands;
   for (const auto& runs : groups) bands.push_back(replicate_band(runs, grid));
@@ -58,8 +49,8 @@ SpreadSources spread_sources(std::span<const std::vector<Curve>> groups, double 
   SpreadSources s;
   s.groups = groups.size();
   s.runs_per_group = k;
-  s.from_revolution = from;
-  s.to_revolution = to;
+  s.from_revolution = grid.front();
+  s.to_revolution = grid.back();
   s.droplet_sd = std::sqrt(within_sum / points);
   s.mechanics_sd = std::sqrt(between_sum / points);
   const double total = within_sum + between_sum;

@@ -71,6 +71,11 @@ double time_at_revolution(const Curve& curve, double revolution);
 // `points` equally spaced revolutions over the range all curves cover (latest start to earliest
 // end). DataError when they share no range or points < 2.
 std::vector<double> common_revolution_grid(std::span<const Curve> curves, std::size_t points = 201);
+// The same grid from `from_revolution` on, when that lies inside the common range (the start of a
+// compared window); DataError naming `what` when it lies at or after the range's end.
+std::vector<double> common_revolution_grid_from(std::span<const Curve> curves,
+                                                double from_revolution, std::size_t points,
+                                                const std::string& what);
 
 // The curve interpolated onto `revolution_grid` (time interpolated alike).
 Curve resample(const Curve& curve, std::span<const double> revolution_grid);
