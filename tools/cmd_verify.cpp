@@ -33,7 +33,8 @@ struct VerifyOptions {
   rsd::VerdictOptions verdict;
   std::optional<double> scale;
   std::string diameter, length;
-  int replicates = 1, droplet_replicates = 1, cores = 0;
+  // Two fillings by default: the mechanics give 95-99 % of the replicate spread (README, verify).
+  int replicates = 2, droplet_replicates = 1, cores = 0;
   long seed = 1;
   bool json_out = false, dry_run = false;
 };
@@ -355,7 +356,7 @@ void add_verify_command(CLI::App& app) {
   cmd->add_flag("--json", o->json_out, "the stdout summary as JSON");
   add_fidelity_options(cmd, o->fidelity);
   whole_in(cmd->add_option("--replicates", o->replicates,
-                           "seeds per scale (default 1; >= 2: noise band)"),
+                           "filling seeds per scale (default 2: the noise band of the mechanics)"),
            1, max_replicates);
   whole_in(cmd->add_option("--droplet-replicates", o->droplet_replicates,
                            "droplet seeds per run (default 1): replicates of the liquid over "

@@ -43,7 +43,8 @@ const std::string& lab() {
 // has not started; a checkpoint every 0.05 s of wall time, so that one falls inside it.
 std::vector<std::string> verify_args(const fs::path& out) {
   return {"verify", lab(), "--scale", "2", "--diameter-ratio", "16", "--settle", "0.3 s",
-          "--replay", "off", "--cores", "1", "--checkpoint-every", "0.05 s", "--out",
+          "--replay", "off", "--replicates", "1", "--cores", "1", "--checkpoint-every", "0.05 s",
+          "--out",
           out.string()};
 }
 

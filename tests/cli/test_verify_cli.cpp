@@ -217,8 +217,8 @@ TEST_CASE("a proposal that breaks Fr and C_Q is reported with its broken groups 
 void check_sigint_resume(const fs::path& replicated) {
   const fs::path d = fresh("verify_cli", "interrupted");
   const std::string command =
-      command_line(with({"verify", lab, "--scale", "2", "--out", d.string(), "--checkpoint-every",
-                         "0.2 s"},
+      command_line(with({"verify", lab, "--scale", "2", "--replicates", "1", "--out", d.string(),
+                         "--checkpoint-every", "0.2 s"},
                         tiny)) +
       " >" + quoted(d.string() + ".out") + " 2>" + quoted(d.string() + ".err");
   const pid_t pid = fork();
@@ -295,7 +295,7 @@ TEST_CASE("verify refuses bad input with one line, exit 2 and nothing on stdout"
 TEST_CASE("verify records its fidelity knobs and replays the steady flow", "[verify][replay]") {
   const fs::path d = fresh("verify_cli", "knobs");
   const Run r = run_scaleup(with({"verify", lab, "--scale", "2", "--out", d.string(), "--json",
-                                  "--replay", "1", "--shear-modulus-scale", "0.5",
+                                  "--replicates", "1", "--replay", "1", "--shear-modulus-scale", "0.5",
                                   "--rayleigh-fraction", "0.3", "--extra-revolutions", "5"},
                                  tiny));
   INFO(r.err);
@@ -327,8 +327,8 @@ TEST_CASE("verify records its fidelity knobs and replays the steady flow", "[ver
 
 TEST_CASE("verify --geometry full simulates the whole drum with end walls", "[verify]") {
   const fs::path d = fresh("verify_cli", "full");
-  const Run r = run_scaleup({"verify", lab, "--scale", "2", "--geometry", "full",
-                             "--diameter-ratio", "10", "--settle", "0.3 s",
+  const Run r = run_scaleup({"verify", lab, "--scale", "2", "--geometry", "full", "--replicates",
+                             "1", "--diameter-ratio", "10", "--settle", "0.3 s",
                              "--extra-revolutions", "0.3", "--out", d.string(), "--json"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -363,8 +363,14 @@ TEST_CASE("verify --dry-run plans without running", "[verify]") {
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const json plan = json::parse(r.out);
-  CHECK(plan["runs"] == 2);
+  CHECK(plan["runs"] == 4);  // two fillings per scale by default
   CHECK(plan["time_step_s"].size() == 2);
+  // Droplet replicates replay their base's recording: they add runs, not planned mechanics.
+  const Run d = run_scaleup({"verify", lab, "--scale", "2", "--dry-run", "--droplet-replicates", "3"});
+  REQUIRE(d.exit_code == 0);
+  const json with_droplets = json::parse(d.out);
+  CHECK(with_droplets["runs"] == 12);
+  CHECK(with_droplets["planned_particle_steps"] == plan["planned_particle_steps"]);
   CHECK(plan["fidelity"].contains("rayleigh_fraction"));
   CHECK(plan["planned_particle_steps"].get<double>() > 0);
   CHECK(plan["eta_estimate_s"].get<double>() > 0);
