@@ -61,10 +61,9 @@ std::vector<std::vector<rsd::Curve>> groups_of(const ScaleRuns& s) {
   std::vector<std::vector<rsd::Curve>> groups;
   for (std::size_t k = 0; k < s.runs.size(); ++k) {
     const auto at = std::find(seen.begin(), seen.end(), s.seeds[k]);
+    const auto group = static_cast<std::size_t>(at - seen.begin());
     if (at == seen.end()) seen.push_back(s.seeds[k]), groups.emplace_back();
-    groups[static_cast<std::size_t>(std::find(seen.begin(), seen.end(), s.seeds[k]) -
-                                    seen.begin())]
-        .push_back(s.runs[k].liquid.all);
+    groups[group].push_back(s.runs[k].liquid.all);
   }
   return groups;
 }
