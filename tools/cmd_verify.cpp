@@ -215,6 +215,7 @@ void run_verify(VerifyOptions o) {
   std::vector<ScaleRuns> scales(2);
   std::vector<RunJob> jobs;
   std::vector<int> scale_of_job;
+  std::vector<std::uint64_t> filling_seed_of_job;
   // The mechanics runs first, then their droplet replicates, which start from their forks.
   for (int i = 0; i < 2; ++i) {
     ScaleRuns& s = scales[i];
@@ -235,6 +236,7 @@ void run_verify(VerifyOptions o) {
       }
       jobs.push_back(job);
       scale_of_job.push_back(i);
+      filling_seed_of_job.push_back(seed);
       s.seeds.push_back(seed);
       s.droplet_seeds.push_back(job.recast_seed);
       if (k == 0) s.built = std::move(b);
@@ -248,11 +250,13 @@ void run_verify(VerifyOptions o) {
       job.checkpoint_prefix += "_droplets" + std::to_string(d);
       job.fork_path.clear();
       job.base_job = static_cast<int>(base);
-      job.recast_seed = droplet_seed(scales[scale_of_job[base]].seeds[base % o.replicates], d);
+      const std::uint64_t filling_seed = filling_seed_of_job[base];
+      job.recast_seed = droplet_seed(filling_seed, d);
       jobs.push_back(job);
       scale_of_job.push_back(scale_of_job[base]);
-      scales[scale_of_job[base]].seeds.push_back(scales[scale_of_job[base]].seeds[base % o.replicates]);
-      scales[scale_of_job[base]].droplet_seeds.push_back(job.recast_seed);
+      ScaleRuns& s = scales[scale_of_job[base]];
+      s.seeds.push_back(filling_seed);
+      s.droplet_seeds.push_back(job.recast_seed);
     }
   const int cores = o.cores > 0 ? o.cores
                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

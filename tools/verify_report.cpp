@@ -42,6 +42,19 @@ json mean_of(const std::vector<json>& values) {
   return n > 0 ? json(sum / n) : json();
 }
 
+// Which filling (mechanics run) each run of one scale belongs to: the index of its filling seed
+// among the scale's distinct ones, in order of appearance.
+std::vector<std::size_t> fillings_of(const ScaleRuns& s) {
+  std::vector<std::uint64_t> seen;
+  std::vector<std::size_t> filling;
+  for (const std::uint64_t seed : s.seeds) {
+    const auto at = std::find(seen.begin(), seen.end(), seed);
+    filling.push_back(static_cast<std::size_t>(at - seen.begin()));
+    if (at == seen.end()) seen.push_back(seed);
+  }
+  return filling;
+}
+
 rsd::ScaleReplicates replicates_of(const ScaleRuns& s) {
   rsd::ScaleReplicates r;
   for (const RunResult& run : s.runs) {
@@ -50,37 +63,21 @@ rsd::ScaleReplicates replicates_of(const ScaleRuns& s) {
     r.spray_end_revolutions.push_back(end.is_number() ? std::optional(end.get<double>())
                                                       : std::nullopt);
   }
+  r.filling = fillings_of(s);
   return r;
 }
 
 json optional_number(const std::optional<double>& x) { return x ? json(*x) : json(); }
 
-// Runs of one scale grouped by their filling seed (a mechanics run and its droplet replicates).
+// Runs of one scale grouped by their filling (a mechanics run and its droplet replicates).
 std::vector<std::vector<rsd::Curve>> groups_of(const ScaleRuns& s) {
-  std::vector<std::uint64_t> seen;
+  const std::vector<std::size_t> filling = fillings_of(s);
   std::vector<std::vector<rsd::Curve>> groups;
   for (std::size_t k = 0; k < s.runs.size(); ++k) {
-    const auto at = std::find(seen.begin(), seen.end(), s.seeds[k]);
-    const auto group = static_cast<std::size_t>(at - seen.begin());
-    if (at == seen.end()) seen.push_back(s.seeds[k]), groups.emplace_back();
-    groups[group].push_back(s.runs[k].liquid.all);
+    if (filling[k] == groups.size()) groups.emplace_back();
+    groups[filling[k]].push_back(s.runs[k].liquid.all);
   }
   return groups;
-}
-
-// Which sources of run-to-run noise the band covers, in the user's terms.
-std::string band_source(const std::vector<ScaleRuns>& scales) {
-  const auto groups = groups_of(scales.front());
-  const std::size_t mechanics = groups.size(), droplets = groups.front().size();
-  if (mechanics == 1 && droplets == 1)
-    return "none: one run per scale, so every tolerance is the stated one";
-  std::string text = "per scale " + std::to_string(mechanics) + " mechanics run(s) (filling seeds)";
-  if (droplets > 1)
-    text += " x " + std::to_string(droplets) + " droplet seeds over each recorded flow";
-  text += mechanics > 1 && droplets > 1 ? ": both sources"
-          : mechanics > 1              ? ": the mechanics and, with them, the droplets"
-                                       : ": the droplets only, not the filling";
-  return text;
 }
 
 // The split of the spread into its sources, when there are at least two of each.
@@ -234,7 +231,6 @@ json analyse_scales(const std::vector<ScaleRuns>& scales, const rsd::VerdictOpti
       v = verdict_json(rsd::scale_up_verdict(replicates_of(scales[0]), replicates_of(scales[1]),
                                              options),
                        options);
-      v["band_source"] = band_source(scales);
       for (std::size_t i = 0; i < scales.size(); ++i)
         if (const auto split = sources_of(scales[i], v["window"]["from_revolution"].get<double>()))
           js[i]["spread_sources"] = *split;

@@ -139,7 +139,7 @@ void check_files(const fs::path& d) {
     any_band = any_band || c["band"].get<double>() > 0;
   }
   CHECK(any_band);
-  CHECK_THAT(v["band_source"].get<std::string>(), Contains("2 mechanics run(s)"));
+  CHECK_THAT(v["band_source"].get<std::string>(), Contains("2 (lab) and 2 (plant) replicate runs"));
   // Spray ends after two revolutions: the window opens at a quarter of it.
   CHECK(v["window"]["from_revolution"].get<double>() == Approx(0.5).epsilon(0.05));
   CHECK(v["options"]["target_rsd"] == 0.1);

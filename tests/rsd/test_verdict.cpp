@@ -203,3 +203,55 @@ TEST_CASE("rsd: The spread of grouped replicates is split into its two sources",
   groups[1].pop_back();
   CHECK_THAT(data_error([&] { spread_sources(groups, 0.0); }), Contains("group 1 has 4 runs"));
 }
+
+// Each scale: `fillings` mechanics runs, each shifted over its whole curve by its own normal
+// shift of sd 0.02, each with `droplets` replicates of independent noise sd 0.001 per sample:
+// the spread of Table 2's slices, where the mechanics give 95-99 % of the variance.
+namespace {
+ScaleReplicates grouped_scale(int fillings, int droplets, std::uint32_t seed) {
+  rsd_test::Noise rng(seed);
+  ScaleReplicates s;
+  for (int g = 0; g < fillings; ++g) {
+    const double shift = 0.02 * rng.normal();
+    for (int k = 0; k < droplets; ++k) {
+      Curve c = decaying(100, 0.3, 0.001, rng);
+      for (double& r : c.rsd) r += shift;
+      s.runs.push_back(c);
+      s.spray_end_revolutions.push_back(340.0 + g);
+      s.filling.push_back(static_cast<std::size_t>(g));
+    }
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("rsd: Droplet replicates of one filling count once, as their mean", "[rsd][verdict]") {
+  const ScaleReplicates lab = grouped_scale(3, 4, 31), plant = grouped_scale(3, 4, 32);
+  const ScaleUpVerdict v = scale_up_verdict(lab, plant);
+  // Three independent replicates per scale, not twelve.
+  CHECK(v.lab_runs == 3);
+  CHECK(v.plant_runs == 3);
+  CHECK_THAT(v.band_source, Contains("3 (lab) and 3 (plant) fillings"));
+  CHECK_THAT(v.band_source, Contains("both sources"));
+  // The band of a figure is the one of the fillings' means: for 3 + 3 replicates of a figure
+  // with the mechanics' sd 0.02, t(0.975, 4) 0.02 sqrt(2/3) = 0.045 on average. Counted as
+  // twelve per scale, the band would shrink by about sqrt(dof-corrected 4): below 0.025.
+  ScaleReplicates lab_flat = lab, plant_flat = plant;
+  lab_flat.filling.clear();
+  plant_flat.filling.clear();
+  const ScaleUpVerdict flat = scale_up_verdict(lab_flat, plant_flat);
+  CHECK(flat.lab_runs == 12);
+  for (const char* name : {"rsd_at_end_of_run", "curve_rms_distance"}) {
+    INFO(name);
+    CHECK(criterion(v, name).band > 1.8 * criterion(flat, name).band);
+  }
+  // Each filling's spray end is the mean of its runs': the lab's mean is still 341.
+  CHECK(v.window_from_revolution == Approx(0.25 * 341.0));
+  // One filling per scale: the droplets are the only source, and every run counts.
+  const ScaleUpVerdict one = scale_up_verdict(grouped_scale(1, 4, 33), grouped_scale(1, 4, 34));
+  CHECK(one.lab_runs == 4);
+  CHECK_THAT(one.band_source, Contains("the droplets only"));
+  ScaleReplicates bad = lab;
+  bad.filling.pop_back();
+  CHECK_THAT(rsd_test::data_error([&] { scale_up_verdict(bad, plant); }), Contains("filling labels"));
+}

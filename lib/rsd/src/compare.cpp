@@ -3,6 +3,7 @@
 #include "scaleup/rsd.hpp"
 
 #include "checks.hpp"
+#include "pooled.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -91,8 +92,8 @@ CurveDifference compare_curves(std::span<const Curve> curves, std::size_t grid_p
 // - sqrt(2 / n_min): the verdict compares the scales' MEAN curves; a mean of n replicates scatters
 //   by s / sqrt(n), a difference of two such means by s sqrt(1/n_a + 1/n_b), which is s sqrt(2/n)
 //   for equal counts and widest for the scale with the fewest replicates.
-// - pooled s: seed noise is a property of the method, not of the scale, so the replicate variances
-//   of all scales are pooled with their degrees of freedom, sum (n_g - 1) s_g^2 / sum (n_g - 1).
+// - pooled s: the replicate variances of all scales pooled with their degrees of freedom
+//   (pooled.hpp says why).
 // - window: with 2-3 replicates per scale a pointwise s has 2-4 degrees of freedom and is near 0 by
 //   chance at some points (below 0.3 of the true value 9 % of the time with 2), which would make the
 //   verdict fail on noise. So s at r is the LARGEST pooled s within +-window_fraction of the range
@@ -123,34 +124,29 @@ CollapseVerdict collapse_verdict(std::span<const std::vector<Curve>> scales,
   const std::size_t points = grid.size();
 
   std::vector<std::vector<double>> means;
-  std::vector<double> pooled_variance(points, 0.0);
-  std::size_t pooled_dof = 0, fewest_replicates = scales.front().size();
+  std::vector<ReplicateBand> bands;
+  std::size_t fewest_replicates = scales.front().size();
   for (const auto& replicates : scales) {
-    const ReplicateBand band = replicate_band(replicates, grid);
-    means.push_back(band.mean);
+    bands.push_back(replicate_band(replicates, grid));
+    means.push_back(bands.back().mean);
     fewest_replicates = std::min(fewest_replicates, replicates.size());
-    if (band.standard_deviation.empty()) continue;
-    const double dof = static_cast<double>(replicates.size() - 1);
-    for (std::size_t j = 0; j < points; ++j)
-      pooled_variance[j] += dof * band.standard_deviation[j] * band.standard_deviation[j];
-    pooled_dof += replicates.size() - 1;
   }
+  const detail::PooledVariance pooled = detail::pooled_variance(bands, points);
 
   CollapseVerdict v;
   v.difference = difference_on_grid(grid, means);
   v.revolutions = grid;
   v.tolerance.assign(points, criterion.absolute_floor);
-  v.tolerance_from_replicates = pooled_dof > 0;
+  v.tolerance_from_replicates = pooled.dof > 0;
   std::vector<double> noise(points, 0.0);  // replicate_factor * s * sqrt(2 / n_min) at each point
   if (v.tolerance_from_replicates) {
-    for (double& var : pooled_variance) var /= static_cast<double>(pooled_dof);
     const auto half = static_cast<std::size_t>(
         std::lround(criterion.window_fraction * static_cast<double>(points - 1)));
     const double mean_factor = std::sqrt(2.0 / static_cast<double>(fewest_replicates));
     for (std::size_t j = 0; j < points; ++j) {
       const std::size_t lo = j >= half ? j - half : 0, hi = std::min(points - 1, j + half);
       double var = 0.0;
-      for (std::size_t k = lo; k <= hi; ++k) var = std::max(var, pooled_variance[k]);
+      for (std::size_t k = lo; k <= hi; ++k) var = std::max(var, pooled.variance[k]);
       noise[j] = criterion.replicate_factor * std::sqrt(var) * mean_factor;
       v.tolerance[j] = std::max(criterion.absolute_floor, noise[j]);
     }

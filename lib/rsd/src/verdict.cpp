@@ -21,6 +21,7 @@
 #include "scaleup/rsd.hpp"
 
 #include "checks.hpp"
+#include "pooled.hpp"
 
 #include <gsl/gsl_cdf.h>
 
@@ -122,8 +123,72 @@ void check_scale(const ScaleReplicates& s, const std::string& name) {
   if (s.spray_end_revolutions.size() != s.runs.size())
     detail::fail("verdict: the " + name + " has " + std::to_string(s.runs.size()) +
                  " runs but " + std::to_string(s.spray_end_revolutions.size()) + " spray ends");
+  if (!s.filling.empty() && s.filling.size() != s.runs.size())
+    detail::fail("verdict: the " + name + " has " + std::to_string(s.runs.size()) +
+                 " runs but " + std::to_string(s.filling.size()) + " filling labels");
   for (std::size_t k = 0; k < s.runs.size(); ++k)
     check_curve(s.runs[k], 2, name + " run " + std::to_string(k));
+}
+
+std::vector<std::size_t> distinct_fillings(const ScaleReplicates& s) {
+  std::vector<std::size_t> ids = s.filling;
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+// The mean of runs over one flow, on their common range at their own resolution.
+Curve mean_curve(const std::vector<Curve>& runs) {
+  if (runs.size() == 1) return runs.front();
+  std::size_t points = 2;
+  for (const Curve& c : runs) points = std::max(points, c.size());
+  const std::vector<double> grid = common_revolution_grid(runs, points);
+  Curve mean = resample(runs.front(), grid);
+  mean.rsd = replicate_band(runs, grid).mean;
+  return mean;
+}
+
+// The replicates that are independent. Droplet replicates of one filling share its flow, and the
+// flow gives 95-99 % of the replicate variance on Table 2's slices (README, verify): counted apart
+// they would shrink the band by sqrt(runs per filling) while the dominant source was sampled once
+// per filling. So with two or more fillings each counts once, as the mean of its runs (its spray
+// end the mean of theirs). With one filling the droplets are the only source sampled, and every
+// run counts.
+ScaleReplicates independent_replicates(const ScaleReplicates& s) {
+  const std::vector<std::size_t> ids = distinct_fillings(s);
+  if (ids.size() < 2 || ids.size() == s.runs.size()) return s;
+  ScaleReplicates out;
+  for (const std::size_t id : ids) {
+    std::vector<Curve> runs;
+    double end_sum = 0.0;
+    bool every_end = true;
+    for (std::size_t k = 0; k < s.runs.size(); ++k) {
+      if (s.filling[k] != id) continue;
+      runs.push_back(s.runs[k]);
+      every_end = every_end && s.spray_end_revolutions[k].has_value();
+      if (every_end) end_sum += *s.spray_end_revolutions[k];
+    }
+    out.runs.push_back(mean_curve(runs));
+    out.spray_end_revolutions.push_back(
+        every_end ? std::optional(end_sum / static_cast<double>(runs.size())) : std::nullopt);
+    out.filling.push_back(id);
+  }
+  return out;
+}
+
+// What the bands stand on, in words.
+std::string band_source(const ScaleReplicates& lab, const ScaleReplicates& lab_units,
+                        const ScaleReplicates& plant_units) {
+  const std::string counts = std::to_string(lab_units.runs.size()) + " (lab) and " +
+                             std::to_string(plant_units.runs.size()) + " (plant) ";
+  if (lab_units.runs.size() + plant_units.runs.size() == 2)
+    return "none: one run per scale, so every tolerance is the stated one";
+  if (lab_units.runs.size() < lab.runs.size())
+    return counts + "fillings (mechanics runs with other seeds), each the mean of its droplet "
+                    "replicates over its recorded flow: both sources";
+  if (distinct_fillings(lab).size() == 1 && lab.runs.size() > 1)
+    return counts + "droplet replicates over one filling: the droplets only, not the mechanics";
+  return counts + "replicate runs with other seeds: the mechanics and, with them, the droplets";
 }
 
 template <class Read> Figure read_figure(const ScaleReplicates& s, Read&& read) {
@@ -189,19 +254,14 @@ void curve_criteria(ScaleUpVerdict& v, const ScaleReplicates& lab, const ScaleRe
   v.criteria.push_back(max);
 
   const std::size_t n_lab = lab.runs.size(), n_plant = plant.runs.size();
-  const std::size_t dof = n_lab + n_plant - 2;
+  const detail::PooledVariance pooled =
+      detail::pooled_variance(std::vector{v.lab_band, v.plant_band}, grid.size());
+  const double mean_factor = 1.0 / static_cast<double>(n_lab) + 1.0 / static_cast<double>(n_plant);
   double sum_sq = 0.0, sum_var = 0.0;
   for (std::size_t j = 0; j < grid.size(); ++j) {
     const double d = v.plant_band.mean[j] - v.lab_band.mean[j];
     sum_sq += d * d;
-    if (dof == 0) continue;
-    auto sq = [](const ReplicateBand& b, std::size_t j) {
-      return b.standard_deviation.empty() ? 0.0
-                                          : b.standard_deviation[j] * b.standard_deviation[j];
-    };
-    const double pooled = ((n_lab - 1) * sq(v.lab_band, j) + (n_plant - 1) * sq(v.plant_band, j)) /
-                          static_cast<double>(dof);
-    sum_var += pooled * (1.0 / static_cast<double>(n_lab) + 1.0 / static_cast<double>(n_plant));
+    sum_var += pooled.variance[j] * mean_factor;
   }
   const double points = static_cast<double>(grid.size());
   VerdictCriterion rms;
@@ -209,9 +269,10 @@ void curve_criteria(ScaleUpVerdict& v, const ScaleReplicates& lab, const ScaleRe
   rms.unit = "RSD";
   rms.difference = std::sqrt(sum_sq / points);
   rms.stated_tolerance = o.rms_tolerance;
-  rms.band = dof == 0 ? 0.0
-                      : gsl_cdf_tdist_Pinv(0.5 * (1.0 + o.confidence), static_cast<double>(dof)) *
-                            std::sqrt(sum_var / points);
+  rms.band = pooled.dof == 0
+                 ? 0.0
+                 : gsl_cdf_tdist_Pinv(0.5 * (1.0 + o.confidence), static_cast<double>(pooled.dof)) *
+                       std::sqrt(sum_var / points);
   rms.tolerance = std::max(rms.stated_tolerance, rms.band);
   rms.passed = *rms.difference <= rms.tolerance;
   rms.note = "root-mean-square distance of the mean curves " + window;
@@ -220,11 +281,13 @@ void curve_criteria(ScaleUpVerdict& v, const ScaleReplicates& lab, const ScaleRe
 
 }  // namespace
 
-ScaleUpVerdict scale_up_verdict(const ScaleReplicates& lab, const ScaleReplicates& plant,
+ScaleUpVerdict scale_up_verdict(const ScaleReplicates& lab_runs, const ScaleReplicates& plant_runs,
                                 const VerdictOptions& o) {
   check_options(o);
-  check_scale(lab, "lab");
-  check_scale(plant, "plant");
+  check_scale(lab_runs, "lab");
+  check_scale(plant_runs, "plant");
+  const ScaleReplicates lab = independent_replicates(lab_runs);
+  const ScaleReplicates plant = independent_replicates(plant_runs);
   ScaleUpVerdict v;
   v.lab_runs = lab.runs.size();
   v.plant_runs = plant.runs.size();
@@ -270,10 +333,7 @@ ScaleUpVerdict scale_up_verdict(const ScaleReplicates& lab, const ScaleReplicate
     }
   }
   v.collapse = v.process_scales && v.product_same;
-  v.band_source = v.lab_runs + v.plant_runs > 2
-                      ? std::to_string(v.lab_runs) + " (lab) and " + std::to_string(v.plant_runs) +
-                            " (plant) replicate runs with other seeds"
-                      : "none: one run per scale, so every tolerance is the stated one";
+  v.band_source = band_source(lab_runs, lab, plant);
   const std::string scales_text = std::string("process scales: ") +
                                   (v.process_scales ? "yes" : "no") + ", product the same: " +
                                   (v.product_same ? "yes" : "no");

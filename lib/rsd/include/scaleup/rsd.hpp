@@ -151,6 +151,10 @@ CollapseVerdict collapse_verdict(std::span<const Curve> scales,
 struct ScaleReplicates {
   std::vector<Curve> runs;
   std::vector<std::optional<double>> spray_end_revolutions;  // one per run
+  // The mechanics run (filling) each run shares its flow with, one label per run, when some runs
+  // are droplet replicates over another's recorded flow; empty: every run is its own filling.
+  // With two or more fillings the verdict counts each filling once, as the mean of its runs.
+  std::vector<std::size_t> filling;
 };
 
 struct VerdictOptions {
@@ -190,7 +194,7 @@ struct ScaleUpVerdict {
   bool product_same = false;    // every product_same criterion passed
   std::vector<VerdictCriterion> criteria;
   double window_from_revolution = 0.0, window_to_revolution = 0.0;
-  std::size_t lab_runs = 0, plant_runs = 0;
+  std::size_t lab_runs = 0, plant_runs = 0;  // independent replicates the bands stand on
   std::string band_source;  // what the bands cover
   std::string reason;       // one line: the verdict and the criterion that decides it
   CollapseVerdict curves;   // the pointwise comparison over the window (grid and tolerance)
