@@ -14,6 +14,31 @@ namespace scaleup::dem {
 
 RollingModelNames rolling_model_names(RollingModel model) { return rolling_model_row(model).names; }
 
+Material read_material(const InputObject& in, const Material& defaults, MaterialKeys keys,
+                       bool with_density) {
+  const bool required = keys == MaterialKeys::all_required;
+  auto quantity = [&](const char* key, Dimension d, double fallback) {
+    return required ? in.quantity(key, d) : in.optional_quantity(key, d).value_or(fallback);
+  };
+  auto number = [&](const char* key, Bound b, double fallback) {
+    return required ? in.number(key, b) : in.optional_number(key, b).value_or(fallback);
+  };
+  Material m = defaults;
+  if (with_density) m.density_kg_per_m3 = quantity("density", Dimension::density, m.density_kg_per_m3);
+  m.shear_modulus_pa = quantity("shear_modulus", Dimension::pressure, m.shear_modulus_pa);
+  // Thermodynamic bounds of an isotropic solid.
+  m.poisson_ratio = number("poisson_ratio", Bound::any, m.poisson_ratio);
+  if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5))
+    in.fail("poisson_ratio", "must lie in (-1, 0.5)");
+  m.restitution = number("restitution", Bound::any, m.restitution);
+  if (!(m.restitution > 0.0 && m.restitution <= 1.0)) in.fail("restitution", "must lie in (0, 1]");
+  m.static_friction = number("static_friction", Bound::non_negative, m.static_friction);
+  m.rolling_friction = in.optional_number("rolling_friction", Bound::non_negative)
+                           .value_or(required ? 0.0 : m.rolling_friction);
+  in.reject_unknown();
+  return m;
+}
+
 namespace {
 // The scene key's value, by the table's names; a value not there is refused naming them all.
 RollingModel rolling_model_named(const InputObject& in, const std::string& name) {
@@ -62,21 +87,6 @@ double SizeDistribution::mean_volume_m3() const {
 }
 
 namespace {
-
-Material read_material(const InputObject& in, const Material& fallback, bool with_density) {
-  Material m = fallback;
-  if (with_density) m.density_kg_per_m3 = in.quantity("density", Dimension::density);
-  m.shear_modulus_pa = in.quantity("shear_modulus", Dimension::pressure);
-  m.poisson_ratio = in.number("poisson_ratio", Bound::any);
-  if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5))
-    in.fail("poisson_ratio", "must lie in (-1, 0.5)");
-  m.restitution = in.number("restitution");
-  if (!(m.restitution > 0.0 && m.restitution <= 1.0)) in.fail("restitution", "must lie in (0, 1]");
-  m.static_friction = in.number("static_friction", Bound::non_negative);
-  m.rolling_friction = in.optional_number("rolling_friction", Bound::non_negative).value_or(0.0);
-  in.reject_unknown();
-  return m;
-}
 
 SizeDistribution read_size(const InputObject& particles) {
   SizeDistribution s;
@@ -255,8 +265,10 @@ Scene read_scene(const nlohmann::json& scene_json) {
   }
   particles.reject_unknown();
 
-  s.particle = read_material(in.object("material"), Material{}, true);
-  s.wall = in.has("wall") ? read_material(in.object("wall"), s.particle, false) : s.particle;
+  s.particle = read_material(in.object("material"), Material{}, MaterialKeys::all_required, true);
+  s.wall = in.has("wall")
+               ? read_material(in.object("wall"), s.particle, MaterialKeys::all_required, false)
+               : s.particle;
   s.wall.density_kg_per_m3 = s.particle.density_kg_per_m3;
   if (const auto rolling = in.optional_text("rolling_model")) s.rolling_model = rolling_model_named(in, *rolling);
   const std::string normal = in.optional_text("normal_model").value_or("hertz_edem");

@@ -17,6 +17,10 @@
 #include <string_view>
 #include <vector>
 
+namespace scaleup {
+class InputObject;  // scaleup/scaling.hpp: a JSON object read key by key
+}
+
 namespace scaleup::dem {
 
 using Vec3 = Eigen::Vector3d;
@@ -174,6 +178,14 @@ struct Scene {
 
 // Reads a scene file's JSON (quantities with units); InputError names the bad key.
 Scene read_scene(const nlohmann::json& scene_json);
+
+// One material's keys (shear_modulus, poisson_ratio, restitution, static_friction,
+// rolling_friction, and density when with_density), each with the one set of bounds every reader
+// holds it to. A scene file gives every key but rolling_friction (absent: none); a lab case's
+// "dem" block gives only the keys it changes (missing_from_defaults). Unknown keys are refused.
+enum class MaterialKeys { all_required, missing_from_defaults };
+Material read_material(const InputObject& in, const Material& defaults, MaterialKeys keys,
+                       bool with_density);
 
 // What a run of the scene costs, estimated before anything is allocated. InputError (naming
 // particles.count or fill_level, run.revolutions or run.settle) when it exceeds the limits below
