@@ -16,19 +16,6 @@ std::string num(double x) {
   return buffer;
 }
 
-void read_material(const std::optional<InputObject>& in, dem::Material& m) {
-  if (!in) return;
-  if (auto g = in->optional_quantity("shear_modulus", Dimension::pressure)) m.shear_modulus_pa = *g;
-  if (auto v = in->optional_number("poisson_ratio", Bound::non_negative)) m.poisson_ratio = *v;
-  if (auto e = in->optional_number("restitution")) m.restitution = *e;
-  if (auto f = in->optional_number("static_friction", Bound::non_negative)) m.static_friction = *f;
-  if (auto r = in->optional_number("rolling_friction", Bound::non_negative))
-    m.rolling_friction = *r;
-  if (m.poisson_ratio >= 0.5) in->fail("poisson_ratio", "must be below 0.5");
-  if (m.restitution > 1.0) in->fail("restitution", "must be at most 1");
-  in->reject_unknown();
-}
-
 json material_json(const dem::Material& m) {
   return {{"shear_modulus_pa", m.shear_modulus_pa},   {"poisson_ratio", m.poisson_ratio},
           {"restitution", m.restitution},             {"static_friction", m.static_friction},
@@ -57,8 +44,10 @@ DemSettings read_dem_settings(const json& block) {
   s.particle.density_kg_per_m3 = 0;  // from the drum setting
   if (block.is_null()) return s;
   InputObject in(block, "dem");
-  read_material(in.optional_object("particle"), s.particle);
-  read_material(in.optional_object("wall"), s.wall);
+  // The scene reader's bounds (lib/dem read_material); density comes from the drum setting.
+  for (auto [key, material] : {std::pair{"particle", &s.particle}, std::pair{"wall", &s.wall}})
+    if (const auto m = in.optional_object(key))
+      *material = dem::read_material(*m, *material, dem::MaterialKeys::missing_from_defaults, false);
   if (auto k = in.optional_number("transfer_coefficient")) s.transfer_coefficient = *k;
   if (auto d = in.optional_quantity("droplet_diameter", Dimension::length))
     s.droplet_diameter_m = *d;
@@ -175,7 +164,20 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
   dem::SprayModel spray;
   spray.flow_rate_m3_per_s = s.flow_rate_m3_per_s;
   spray.liquid_density_kg_per_m3 = settings.liquid_density_kg_per_m3;
-  spray.droplet_diameter_m = drum.droplet_diameter_m.value_or(settings.droplet_diameter_m);
+  // Coarse-graining scales the droplets with the particles, so that a particle's pores take as
+  // many droplets as a real one's: that count, (d / droplet diameter)^3 x pore filling, sets how
+  // unevenly the first droplets load the bed. Unscaled, Table 3's 10 and 30 cm slices at D/d 32
+  // (particles of 0.5 and 1.5 times the real 6.2 mm) take 27 times as many droplets per particle
+  // at the large scale as at the small one, and the small slice's curve lies up to 0.23 in RSD
+  // above the large one's (bench/verdicts.sh at --diameter-ratio 32.258).
+  const double real_droplet_m = drum.droplet_diameter_m.value_or(settings.droplet_diameter_m);
+  const double real_particle_m = drum.material.particle_diameter_m;
+  spray.droplet_diameter_m = real_droplet_m * d / real_particle_m;
+  if (d != real_particle_m)
+    b.notes.push_back("droplets coarse-grained with the particles: " + num(real_droplet_m * 1e3) +
+                      " mm x " + num(d / real_particle_m) + " = " +
+                      num(spray.droplet_diameter_m * 1e3) +
+                      " mm, the real number of droplets per particle");
   spray.volume_m3 = s.liquid_volume_m3;
   for (int i = 0; i < s.nozzles; ++i) {
     // Side by side at the axial centre, spot next to spot (Sec. 4, Fig. 4).
@@ -221,6 +223,7 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
   j["nozzles"] = s.nozzles;
   j["wetted_spot_diameter_m"] = spot;
   j["liquid_volume_m3"] = s.liquid_volume_m3;
+  j["droplet_diameter_m"] = spray.droplet_diameter_m;
   j["spray_end_revolutions"] = b.spray_end_revolutions;
   j["run_revolutions"] = sc.revolutions;
   j["time_step_s"] = dem::plan_time_step(sc).time_step_s;
