@@ -33,29 +33,58 @@ const std::string& fast_spray_lab() {
   return path;
 }
 
-TEST_CASE("sweep froude fits RSD at end of spray against log10(Fr)", "[sweep]") {
+std::size_t count_paths(const std::string& svg) {
+  std::size_t paths = 0;
+  for (std::size_t i = 0; (i = svg.find("<path", i)) != std::string::npos; ++i) ++paths;
+  return paths;
+}
+
+TEST_CASE("sweep froude fits RSD at end of spray against log10(Fr) over replicates", "[sweep]") {
   const fs::path d = fresh("sweep_cli", "out");
   const std::string command =
-      command_line({"sweep", "froude", fast_spray_lab(), "--rpm", "5,10,20,40", "--settle", "0.3 s", "--out", d.string()}) +
+      command_line({"sweep", "froude", fast_spray_lab(), "--rpm", "5,10,20", "--replicates", "2",
+                    "--settle", "0.3 s", "--out", d.string()}) +
       " >" + quoted(d.string() + ".out") + " 2>" + quoted(d.string() + ".err");
   const int status = std::system(command.c_str());
   INFO(slurp(d.string() + ".err"));
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);
   const json sweep = json::parse(slurp(d / "sweep.json"));
-  REQUIRE(sweep["points"].size() == 4);
+  REQUIRE(sweep["points"].size() == 3);
+  CHECK(sweep["replicates"] == 2);
+  CHECK(sweep["fidelity"]["rayleigh_fraction"] == 0.35);  // verify's default fidelity
   double previous_froude = 0;
   for (const json& p : sweep["points"]) {
     CHECK(p["froude"].get<double>() > previous_froude);
     previous_froude = p["froude"];
+    REQUIRE(p["runs"].size() == 2);
+    CHECK(p["runs"][0]["seed"] == 1);
+    CHECK(p["runs"][1]["seed"] == 2);
     CHECK(p["rsd_at_end_of_spray"].is_number());
+    CHECK(p["rsd_at_end_of_spray_sd"].is_number());
     CHECK(p["regime"].is_string());
   }
-  CHECK(sweep["fit"]["coefficients"].size() == 3);
+  // Every run is a point of the fit, so its interval carries the run-to-run noise.
+  const json& fit = sweep["fit"];
+  CHECK(fit["points"] == 6);
+  CHECK(fit["coefficients"].size() == 3);
+  CHECK(fit["paper"]["optimal_froude"] == 0.009);
   const std::string svg = slurp(d / "rsd_vs_froude.svg");
-  std::size_t paths = 0;
-  for (std::size_t i = 0; (i = svg.find("<path", i)) != std::string::npos; ++i) ++paths;
-  CHECK(paths == 2);  // the points and the fitted parabola
+  CHECK(svg.find("Fig. 14") != std::string::npos);  // the paper's optimum is drawn
+  CHECK(count_paths(svg) >= 1);                     // the fitted parabola
+}
+
+TEST_CASE("sweep --dry-run prints the plan and writes nothing", "[sweep]") {
+  const fs::path d = fresh("sweep_cli", "dry");
+  const Run r = run_scaleup({"sweep", "froude", fast_spray_lab(), "--rpm", "5,10,20",
+                             "--replicates", "3", "--settle", "0.3 s", "--dry-run"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const json plan = json::parse(r.out);
+  CHECK(plan["runs"] == 9);
+  CHECK(plan["particles"].size() == 9);
+  CHECK(plan["eta_estimate_s"].get<double>() > 0);
+  CHECK(!fs::exists(d / "sweep.json"));
 }
 
 TEST_CASE("sweep size runs each D/d at each drum size", "[sweep]") {
@@ -73,10 +102,22 @@ TEST_CASE("sweep size runs each D/d at each drum size", "[sweep]") {
     CHECK(p["curve"]["rsd"].size() > 10);
     CHECK(p["rsd_at_end_of_spray"].is_number());
   }
-  const std::string svg = slurp(d / "rsd_vs_size.svg");
-  std::size_t paths = 0;
-  for (std::size_t i = 0; (i = svg.find("<path", i)) != std::string::npos; ++i) ++paths;
-  CHECK(paths == 4);
+  CHECK(count_paths(slurp(d / "rsd_vs_size.svg")) == 4);
+}
+
+TEST_CASE("sweep size draws the replicates' mean curve with its band", "[sweep]") {
+  const fs::path d = fresh("sweep_cli", "size_replicates");
+  const Run r = run_scaleup({"sweep", "size", fast_spray_lab(), "--diameter-ratios", "12",
+                             "--scales", "1", "--replicates", "2", "--settle", "0.3 s",
+                             "--extra-revolutions", "0.5", "--out", d.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const json sweep = json::parse(slurp(d / "sweep.json"));
+  REQUIRE(sweep["points"].size() == 1);
+  const json& p = sweep["points"][0];
+  REQUIRE(p["runs"].size() == 2);
+  CHECK(p["rsd_at_end_of_spray_sd"].is_number());
+  CHECK(slurp(d / "rsd_vs_size.svg").find("class=\"band\"") != std::string::npos);
 }
 
 TEST_CASE("sweep refuses bad input with one line naming the option", "[sweep]") {
@@ -86,9 +127,13 @@ TEST_CASE("sweep refuses bad input with one line naming the option", "[sweep]") 
       {"sweep", "froude", lab, "--out", "x"},
       {"sweep", "size", lab, "--diameter-ratios", "1", "--out", "x"},
       {"sweep", "size", lab, "--diameter-ratios", "12", "--scales", "0", "--out", "x"},
-      {"sweep", "froude", lab, "--rpm", "5", "--settle", "1 kg", "--out", "x"}};
-  const std::vector<std::string> names = {"--rpm", "--rpm", "--diameter-ratios", "--scales",
-                                          "--settle"};
+      {"sweep", "froude", lab, "--rpm", "5", "--settle", "1 kg", "--out", "x"},
+      {"sweep", "froude", lab, "--rpm", "5", "--replicates", "0", "--out", "x"},
+      {"sweep", "froude", lab, "--rpm", "5", "--rayleigh-fraction", "0.9", "--out", "x"},
+      {"sweep", "size", lab, "--diameter-ratios", "12", "--diameter-ratio", "20", "--out", "x"}};
+  const std::vector<std::string> names = {"--rpm",    "--rpm",        "--diameter-ratios",
+                                          "--scales", "--settle",     "--replicates",
+                                          "--rayleigh-fraction", "--diameter-ratio"};
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const Run r = run_scaleup(cases[k]);
     INFO(names[k] + ": " + r.err);
