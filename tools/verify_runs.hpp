@@ -23,8 +23,11 @@ struct RunJob {
   std::optional<std::uint64_t> recast_seed;
 };
 
-// Measured here on the Table 1 kernel: about 4e6 particle-steps per second on one core.
-inline constexpr double particle_steps_per_core_second = 4e6;
+// The rate that makes --dry-run's ETA the real time: eleven verify runs of bench/verdicts.sh (D/d
+// 32, two fillings x two droplet seeds per scale) and Table 2 at the default fidelity ran 2.07 to
+// 2.27 times faster than 4e6 predicted, two runs side by side at load about 2 (8.3e6 to 9.1e6
+// per core). 8e6 leaves a margin for a busier machine. Replayed steps cost too little to count.
+inline constexpr double particle_steps_per_core_second = 8e6;
 
 struct RunPlan {
   int cores = 1;
