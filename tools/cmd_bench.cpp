@@ -40,7 +40,7 @@ struct Planned {
   std::size_t setting;
   int scale;
   int replicate;  // -1: a knob run
-  BuiltScene built;
+  dem::DrumScene built;
 };
 
 ScaleRun scale_run(const RunResult& r, const Planned& p) {
@@ -74,8 +74,8 @@ void run_bench(BenchOptions o) {
 
   json dem_block;
   const json input = read_json_file(o.input_file);
-  const json lib_input = without_dem_block(input, dem_block);
-  const DemSettings settings = read_dem_settings(dem_block);
+  const json lib_input = dem::without_dem_block(input, dem_block);
+  const dem::ModelSettings settings = dem::read_model_settings(dem_block);
   const DrumSetting lab = read_drum_setting(lib_input);
   PlantRequest request;
   request.scale = o.scale;
@@ -89,11 +89,11 @@ void run_bench(BenchOptions o) {
       const DrumSetting& drum = s == 0 ? lab : plant;
       if (i == 0) {
         for (int k = 0; k < o.replicates; ++k)
-          planned.push_back({i, s, k, build_scene(drum, knobs[i].fidelity, settings, seed_of(k))});
+          planned.push_back({i, s, k, dem::scene_for_drum(drum, knobs[i].fidelity, settings, seed_of(k))});
       } else {
         // A seed of its own, so that a knob run is as independent of the reference replicates
         // as they are of each other (the noise floor is measured that way).
-        planned.push_back({i, s, -1, build_scene(drum, knobs[i].fidelity, settings,
+        planned.push_back({i, s, -1, dem::scene_for_drum(drum, knobs[i].fidelity, settings,
                                                  seed_of(o.replicates))});
       }
     }

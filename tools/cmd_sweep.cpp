@@ -5,7 +5,7 @@
 #include "fidelity_options.hpp"
 #include "option_checks.hpp"
 #include "output_files.hpp"
-#include "scene_builder.hpp"
+#include "scaleup/dem.hpp"
 #include "svg_plot.hpp"
 #include "verify_runs.hpp"
 
@@ -43,7 +43,7 @@ struct Point {
   json label;
   std::size_t value = 0;
   std::uint64_t seed = 0;
-  BuiltScene built;
+  dem::DrumScene built;
 };
 
 // Every sweep value `replicates` times, replicate k with seed + k.
@@ -102,11 +102,11 @@ std::optional<std::vector<RunResult>> run_points(const std::vector<Point>& point
   }
 }
 
-DrumSetting read_lab(const SweepOptions& o, DemSettings& dem) {
+DrumSetting read_lab(const SweepOptions& o, dem::ModelSettings& dem) {
   if (o.lab_file.empty()) throw InputError("LAB.json: missing");
   json dem_block;
-  const json input = without_dem_block(read_json_file(o.lab_file), dem_block);
-  dem = read_dem_settings(dem_block);
+  const json input = dem::without_dem_block(read_json_file(o.lab_file), dem_block);
+  dem = dem::read_model_settings(dem_block);
   if (o.out_dir.empty() && !o.dry_run) throw InputError("--out: missing (the sweep directory)");
   return read_drum_setting(input);
 }
@@ -165,14 +165,14 @@ json froude_fit(const std::vector<double>& fr, const std::vector<double>& at_end
 }
 
 void run_froude(const SweepOptions& o) {
-  DemSettings dem;
+  dem::ModelSettings dem;
   const DrumSetting lab = read_lab(o, dem);
   if (o.rpm.empty()) throw InputError("--rpm: give the speeds, e.g. 1,5,10,15,20,25,50");
-  const Fidelity f = fidelity_from(o.fidelity);
+  const dem::Fidelity f = fidelity_from(o.fidelity);
   const std::vector<Point> points = replicated(o.rpm.size(), o, [&](std::size_t v, auto seed) {
     DrumSetting s = lab;  // the spray rate stays the lab's (Sec. 5.2: 3 L/h at every speed)
     s.speed_rad_per_s = o.rpm[v] * 2 * std::numbers::pi / 60;
-    return Point{json(o.rpm[v]), 0, 0, build_scene(s, f, dem, seed)};
+    return Point{json(o.rpm[v]), 0, 0, dem::scene_for_drum(s, f, dem, seed)};
   });
   if (!o.dry_run) make_directory(o.out_dir);
   const auto results = run_points(points, o, "rpm");
@@ -216,7 +216,7 @@ void run_froude(const SweepOptions& o) {
 }
 
 void run_size(const SweepOptions& o) {
-  DemSettings dem;
+  dem::ModelSettings dem;
   const DrumSetting lab = read_lab(o, dem);
   if (o.diameter_ratios.empty()) throw InputError("--diameter-ratios: give D/d values");
   if (!o.fidelity.particle_diameter.empty() || o.fidelity.diameter_ratio)
@@ -226,13 +226,13 @@ void run_size(const SweepOptions& o) {
   const std::vector<Point> points =
       replicated(o.diameter_ratios.size() * sizes, o, [&](std::size_t v, auto seed) {
         const double ratio = o.diameter_ratios[v / sizes], n = o.scales[v % sizes];
-        Fidelity f = fidelity_from(o.fidelity);
+        dem::Fidelity f = fidelity_from(o.fidelity);
         f.diameter_ratio = ratio;
         PlantRequest request;
         request.scale = n;
         const DrumSetting s = n == 1.0 ? lab : design_plant(lab, request).plant;
         return Point{json{{"diameter_ratio", ratio}, {"scale", n}}, 0, 0,
-                     build_scene(s, f, dem, seed)};
+                     dem::scene_for_drum(s, f, dem, seed)};
       });
   if (!o.dry_run) make_directory(o.out_dir);
   const auto results = run_points(points, o, "size");

@@ -4,7 +4,7 @@
 #include "fidelity_options.hpp"
 #include "option_checks.hpp"
 #include "output_files.hpp"
-#include "scene_builder.hpp"
+#include "scaleup/dem.hpp"
 #include "simulate_run_state.hpp"
 #include "verdict_options.hpp"
 #include "verify_report.hpp"
@@ -204,9 +204,9 @@ void run_verify(VerifyOptions o) {
   checked_whole("--replicates", o.replicates, 1, max_replicates);
   checked_whole("--droplet-replicates", o.droplet_replicates, 1, max_replicates);
   checked_whole("--seed", o.seed, 0, max_seed);
-  const json lib_input = without_dem_block(input, dem_block);
-  const DemSettings dem_settings = read_dem_settings(dem_block);
-  const Fidelity fidelity = fidelity_from(o.fidelity);
+  const json lib_input = dem::without_dem_block(input, dem_block);
+  const dem::ModelSettings dem_settings = dem::read_model_settings(dem_block);
+  const dem::Fidelity fidelity = fidelity_from(o.fidelity);
   const double checkpoint_s = option_value("--checkpoint-every", o.checkpoint_every,
                                            Dimension::time, 1.0, checkpoint_limits);
   const Scales sc = design_scales(lib_input, o);
@@ -222,7 +222,7 @@ void run_verify(VerifyOptions o) {
     s.name = i == 0 ? "lab" : "plant";
     for (int k = 0; k < o.replicates; ++k) {
       const std::uint64_t seed = static_cast<std::uint64_t>(o.seed) + k;
-      BuiltScene b = build_scene(i == 0 ? sc.lab : sc.plant, fidelity, dem_settings, seed);
+      dem::DrumScene b = dem::scene_for_drum(i == 0 ? sc.lab : sc.plant, fidelity, dem_settings, seed);
       const double every = b.scene.revolutions / fidelity.samples_per_run;
       const std::string prefix = o.out_dir + "/checkpoints/" + s.name + "_seed" + std::to_string(seed);
       RunJob job;

@@ -13,8 +13,8 @@ namespace {
 
 using nlohmann::json;
 
-KnobSetting vary(const Fidelity& reference, std::string knob, std::string setting,
-                 std::string option, void (*apply)(Fidelity&, double), double value) {
+KnobSetting vary(const dem::Fidelity& reference, std::string knob, std::string setting,
+                 std::string option, void (*apply)(dem::Fidelity&, double), double value) {
   KnobSetting k{std::move(knob), std::move(setting), std::move(option), reference};
   apply(k.fidelity, value);
   return k;
@@ -76,9 +76,9 @@ json curve_json(const rsd::Curve& c) { return {{"revolutions", c.revolutions}, {
 
 }  // namespace
 
-Fidelity direct_reference(double settle_max_s) {
-  Fidelity f;
-  f.geometry = Geometry::slice;
+dem::Fidelity direct_reference(double settle_max_s) {
+  dem::Fidelity f;
+  f.geometry = dem::Geometry::slice;
   f.slice_width_factor = 1.0;
   f.particle_diameter_m.reset();
   f.diameter_ratio.reset();
@@ -92,23 +92,23 @@ Fidelity direct_reference(double settle_max_s) {
 }
 
 // verify's own default, all its knobs together: the row the README's choice rests on.
-KnobSetting verify_default(const Fidelity& ref) {
-  Fidelity f = fidelity_from(FidelityOptions{});
+KnobSetting verify_default(const dem::Fidelity& ref) {
+  dem::Fidelity f = fidelity_from(FidelityOptions{});
   f.settle_max_s = ref.settle_max_s;
   const std::string replay = f.replay_revolutions ? number(*f.replay_revolutions) : "off";
   return {"verify default", "replay " + replay + ", dt " + number(f.rayleigh_fraction) + " T_R",
           "", f};
 }
 
-std::vector<KnobSetting> knob_settings(const Fidelity& ref, bool quick) {
+std::vector<KnobSetting> knob_settings(const dem::Fidelity& ref, bool quick) {
   std::vector<KnobSetting> out{{"reference", "direct", "", ref}};
-  const auto shear = [](Fidelity& f, double x) { f.shear_modulus_scale = x; };
-  const auto rayleigh = [](Fidelity& f, double x) { f.rayleigh_fraction = x; };
-  const auto diameter = [](Fidelity& f, double x) { f.particle_diameter_m = x; };
-  const auto ratio = [](Fidelity& f, double x) { f.diameter_ratio = x; };
-  const auto width = [](Fidelity& f, double x) { f.slice_width_factor = x; };
-  const auto replay = [](Fidelity& f, double x) { f.replay_revolutions = x; };
-  const auto add = [&](const char* knob, const char* option, void (*apply)(Fidelity&, double),
+  const auto shear = [](dem::Fidelity& f, double x) { f.shear_modulus_scale = x; };
+  const auto rayleigh = [](dem::Fidelity& f, double x) { f.rayleigh_fraction = x; };
+  const auto diameter = [](dem::Fidelity& f, double x) { f.particle_diameter_m = x; };
+  const auto ratio = [](dem::Fidelity& f, double x) { f.diameter_ratio = x; };
+  const auto width = [](dem::Fidelity& f, double x) { f.slice_width_factor = x; };
+  const auto replay = [](dem::Fidelity& f, double x) { f.replay_revolutions = x; };
+  const auto add = [&](const char* knob, const char* option, void (*apply)(dem::Fidelity&, double),
                        std::initializer_list<double> values, double unit, const char* suffix) {
     for (double v : values)
       out.push_back(vary(ref, knob, number(v) + suffix, option, apply, v * unit));

@@ -2,7 +2,7 @@
 // coupled run, so that verify's default can be chosen from measured numbers rather than guessed.
 #pragma once
 
-#include "scene_builder.hpp"
+#include "scaleup/dem.hpp"
 #include "simulate_run.hpp"
 #include "svg_plot.hpp"
 
@@ -17,20 +17,20 @@
 
 namespace scaleup::cli {
 
-// One knob at one setting, every other field of the Fidelity as in the reference.
+// One knob at one setting, every other field of the dem::Fidelity as in the reference.
 struct KnobSetting {
-  std::string knob;     // the Fidelity field, or "reference"
+  std::string knob;     // the dem::Fidelity field, or "reference"
   std::string setting;  // as the verify option takes it
   std::string option;   // the verify option that gives it ("" for the reference)
-  Fidelity fidelity;
+  dem::Fidelity fidelity;
 };
 
 // The direct coupled run spelled out field by field, so that a later change of verify's defaults
 // does not move the reference along with it.
-Fidelity direct_reference(double settle_max_s);
+dem::Fidelity direct_reference(double settle_max_s);
 
 // The reference first, then each knob at several settings; `quick` keeps a few cheap ones.
-std::vector<KnobSetting> knob_settings(const Fidelity& reference, bool quick);
+std::vector<KnobSetting> knob_settings(const dem::Fidelity& reference, bool quick);
 
 // What one run of one scale gives the bench.
 struct ScaleRun {

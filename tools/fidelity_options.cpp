@@ -57,9 +57,9 @@ void add_fidelity_options(CLI::App* cmd, FidelityOptions& o) {
                   "over them (needs mass_follows_liquid false, which it sets; default 1)");
 }
 
-Fidelity fidelity_from(const FidelityOptions& o) {
-  Fidelity f;
-  if (o.geometry == "full") f.geometry = Geometry::full;
+dem::Fidelity fidelity_from(const FidelityOptions& o) {
+  dem::Fidelity f;
+  if (o.geometry == "full") f.geometry = dem::Geometry::full;
   else if (o.geometry != "slice")
     throw InputError("--geometry = " + show_value(json(o.geometry)) + ": expected slice or full");
   if (o.slice_width_factor)

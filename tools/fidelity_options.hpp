@@ -1,8 +1,8 @@
 // The fidelity knobs of `verify` (and the runs of `bench fidelity`) as command-line options:
-// one place that names them, checks them and turns them into a Fidelity (issue 6).
+// one place that names them, checks them and turns them into a dem::Fidelity (issue 6).
 #pragma once
 
-#include "scene_builder.hpp"
+#include "scaleup/dem.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -21,7 +21,7 @@ struct FidelityOptions {
 
 void add_fidelity_options(CLI::App* command, FidelityOptions& options);
 // InputError names the option and its value.
-Fidelity fidelity_from(const FidelityOptions& options);
+dem::Fidelity fidelity_from(const FidelityOptions& options);
 // For invocation.json, so that --resume rebuilds the same scenes.
 nlohmann::json to_json(const FidelityOptions& options);
 FidelityOptions fidelity_options_from(const nlohmann::json& saved);

@@ -2,7 +2,7 @@
 // rsd.svg, rsd_vs_time.svg and the curve CSVs.
 #pragma once
 
-#include "scene_builder.hpp"
+#include "scaleup/dem.hpp"
 #include "simulate_run.hpp"
 
 #include "scaleup/rsd.hpp"
@@ -21,7 +21,7 @@ inline constexpr double paper_rsd_low = 0.09, paper_rsd_high = 0.109;
 
 struct ScaleRuns {
   std::string name;  // "lab", "plant"
-  BuiltScene built;
+  dem::DrumScene built;
   std::vector<std::uint64_t> seeds;  // filling seed of each run
   std::vector<std::optional<std::uint64_t>> droplet_seeds;  // of each run that recasts droplets
   std::vector<RunResult> runs;  // one per entry of seeds

@@ -1,10 +1,11 @@
-#include "scene_builder.hpp"
+// A drum setting as a DEM scene (scaleup/dem.hpp, "a drum setting as a scene").
+#include "scaleup/dem.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace scaleup::cli {
+namespace scaleup::dem {
 
 namespace {
 
@@ -16,7 +17,7 @@ std::string num(double x) {
   return buffer;
 }
 
-json material_json(const dem::Material& m) {
+json material_json(const Material& m) {
   return {{"shear_modulus_pa", m.shear_modulus_pa},   {"poisson_ratio", m.poisson_ratio},
           {"restitution", m.restitution},             {"static_friction", m.static_friction},
           {"rolling_friction", m.rolling_friction}};
@@ -39,15 +40,15 @@ json to_json(const Fidelity& f) {
   return j;
 }
 
-DemSettings read_dem_settings(const json& block) {
-  DemSettings s;
+ModelSettings read_model_settings(const json& block) {
+  ModelSettings s;
   s.particle.density_kg_per_m3 = 0;  // from the drum setting
   if (block.is_null()) return s;
   InputObject in(block, "dem");
   // The scene reader's bounds (lib/dem read_material); density comes from the drum setting.
   for (auto [key, material] : {std::pair{"particle", &s.particle}, std::pair{"wall", &s.wall}})
     if (const auto m = in.optional_object(key))
-      *material = dem::read_material(*m, *material, dem::MaterialKeys::missing_from_defaults, false);
+      *material = read_material(*m, *material, MaterialKeys::missing_from_defaults, false);
   if (auto k = in.optional_number("transfer_coefficient")) s.transfer_coefficient = *k;
   if (auto d = in.optional_quantity("droplet_diameter", Dimension::length))
     s.droplet_diameter_m = *d;
@@ -57,7 +58,7 @@ DemSettings read_dem_settings(const json& block) {
   return s;
 }
 
-json to_json(const DemSettings& s) {
+json to_json(const ModelSettings& s) {
   return {{"particle", material_json(s.particle)},
           {"wall", material_json(s.wall)},
           {"transfer_coefficient", s.transfer_coefficient},
@@ -78,9 +79,9 @@ json without_dem_block(const json& input, json& dem_block) {
   return copy;
 }
 
-BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSettings& settings,
+DrumScene scene_for_drum(const DrumSetting& drum, const Fidelity& f, const ModelSettings& settings,
                        std::uint64_t seed) {
-  BuiltScene b;
+  DrumScene b;
   const double D = drum.diameter_m;
   if (f.particle_diameter_m) {
     b.particle_diameter_m = *f.particle_diameter_m;
@@ -131,10 +132,10 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
   const double particle_mass =
       drum.material.particle_density_kg_per_m3 * std::numbers::pi * d * d * d / 6.0;
   const double count_wanted = std::round(s.mass_kg / particle_mass);
-  if (!(count_wanted <= static_cast<double>(dem::max_particles)))
+  if (!(count_wanted <= static_cast<double>(max_particles)))
     throw InputError("load.mass: " + num(s.mass_kg) + " kg in the " + (slice ? "slice" : "drum") +
                      " is " + num(count_wanted) + " particles of " + num(d) +
-                     " m; a scene holds at most " + num(static_cast<double>(dem::max_particles)) +
+                     " m; a scene holds at most " + num(static_cast<double>(max_particles)) +
                      " (coarse-grain with --particle-diameter or --diameter-ratio)");
   const long count = static_cast<long>(count_wanted);
   if (count < 20)
@@ -142,12 +143,12 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
                      std::to_string(count) + " particles in the " +
                      (slice ? "slice" : "drum") + "; at least 20 are needed for an RSD");
 
-  dem::Scene& sc = b.scene;
+  Scene& sc = b.scene;
   sc.drum_diameter_m = D;
   sc.drum_length_m = b.width_m;
-  sc.axial_boundary = slice ? dem::AxialBoundary::periodic : dem::AxialBoundary::walls;
+  sc.axial_boundary = slice ? AxialBoundary::periodic : AxialBoundary::walls;
   sc.speed_rad_per_s = drum.speed_rad_per_s;
-  sc.particle_size.kind = dem::SizeDistribution::Kind::single;
+  sc.particle_size.kind = SizeDistribution::Kind::single;
   sc.particle_size.mean_m = d;
   sc.particle_count = count;
   sc.particle = settings.particle;
@@ -161,7 +162,7 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
   const double extra = f.extra_revolutions ? *f.extra_revolutions : 0.1 * b.spray_end_revolutions;
   sc.revolutions = b.spray_end_revolutions + extra;
   sc.seed = seed;
-  dem::SprayModel spray;
+  SprayModel spray;
   spray.flow_rate_m3_per_s = s.flow_rate_m3_per_s;
   spray.liquid_density_kg_per_m3 = settings.liquid_density_kg_per_m3;
   // Coarse-graining scales the droplets with the particles, so that a particle's pores take as
@@ -185,13 +186,13 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
     spray.nozzles.push_back({0.5 * b.width_m + offset, 0.0, spot});
   }
   sc.spray = spray;
-  dem::LiquidModel liquid;
+  LiquidModel liquid;
   liquid.pore_volume_m3_per_kg = drum.material.pore_volume_m3_per_kg;
   liquid.transfer_coefficient = settings.transfer_coefficient;
   if (f.replay_revolutions) {
     // Replay carries liquid over recorded mechanics, so the mechanics must not depend on it.
     liquid.mass_follows_liquid = false;
-    dem::ReplaySettings replay;
+    ReplaySettings replay;
     replay.record_revolutions = *f.replay_revolutions;
     sc.replay = replay;
     b.notes.push_back("replay: mass_follows_liquid is false, so the flow does not feel the "
@@ -201,7 +202,7 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
   }
   sc.liquid = liquid;
   try {
-    dem::run_size(sc);
+    run_size(sc);
   } catch (const InputError& e) {
     throw InputError(std::string("the ") + (slice ? "slice" : "drum") + " simulated for D = " +
                      num(D) + " m: " + e.what());
@@ -226,11 +227,11 @@ BuiltScene build_scene(const DrumSetting& drum, const Fidelity& f, const DemSett
   j["droplet_diameter_m"] = spray.droplet_diameter_m;
   j["spray_end_revolutions"] = b.spray_end_revolutions;
   j["run_revolutions"] = sc.revolutions;
-  j["time_step_s"] = dem::plan_time_step(sc).time_step_s;
+  j["time_step_s"] = plan_time_step(sc).time_step_s;
   j["seed"] = seed;
   j["mass_follows_liquid"] = liquid.mass_follows_liquid;
   j["notes"] = b.notes;
   return b;
 }
 
-}  // namespace scaleup::cli
+}  // namespace scaleup::dem
