@@ -69,6 +69,16 @@ rsd::ScaleReplicates replicates_of(const ScaleRuns& s) {
 
 json optional_number(const std::optional<double>& x) { return x ? json(*x) : json(); }
 
+// The RSD the paper's sampler (five axial positions at the free surface, Sec. 4.1) reads at the
+// end of spray, where the run takes one sample on purpose; null without a spray end or samples.
+json experiment_rsd_at(const LiquidSeries& liquid, const json& spray_end_revolutions) {
+  const rsd::Curve& c = liquid.experiment;
+  if (!spray_end_revolutions.is_number() || c.size() == 0) return json();
+  const double at = spray_end_revolutions.get<double>();
+  if (at < c.revolutions.front() || at > c.revolutions.back()) return json();
+  return c.size() == 1 ? json(c.rsd.front()) : json(rsd::rsd_at_revolution(c, at));
+}
+
 // Runs of one scale grouped by their filling (a mechanics run and its droplet replicates).
 std::vector<std::vector<rsd::Curve>> groups_of(const ScaleRuns& s) {
   const std::vector<std::size_t> filling = fillings_of(s);
@@ -177,6 +187,8 @@ json analyse_scales(const std::vector<ScaleRuns>& scales, const rsd::VerdictOpti
       to_threshold.push_back(sm.value("revolutions_to_rsd_0.1", json()));
       spray_end.push_back(sm.value("spray_end_revolutions", json()));
       runs.push_back({{"seed", s.seeds[k]},
+                      {"rsd_at_end_of_spray_experiment_sampler",
+                       experiment_rsd_at(s.runs[k].liquid, spray_end.back())},
                       {"droplet_seed", s.droplet_seeds[k] ? json(*s.droplet_seeds[k]) : json()},
                       {"rsd_at_end_of_spray", at_end.back()},
                       {"revolutions_to_rsd_0.1", to_threshold.back()},
@@ -199,6 +211,9 @@ json analyse_scales(const std::vector<ScaleRuns>& scales, const rsd::VerdictOpti
             ? json(against_paper_band(summary["rsd_at_end_of_spray"].get<double>()))
             : json("spray not finished");
     summary["revolutions_to_rsd_0.1"] = mean_of(to_threshold);
+    std::vector<json> sampled;
+    for (const json& run : runs) sampled.push_back(run["rsd_at_end_of_spray_experiment_sampler"]);
+    summary["rsd_at_end_of_spray_experiment_sampler"] = mean_of(sampled);
     if (!grid.empty()) {
       // The mean curve on the common grid is what the verdict compares; the band of the plots
       // and CSVs covers the whole range this scale's own runs share.
