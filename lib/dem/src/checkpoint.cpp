@@ -62,7 +62,7 @@ struct Reader {
 // NeighbourList::each_pair_array), so that an array added there is saved and checked here.
 template <class IO, class S>
 void fields(IO& io, S& s) {
-  S::each_particle_array(s, [&io](auto& a, Sized) { io.vector(a); });
+  S::each_particle_array(s, [&io](auto& a, Sized, auto) { io.vector(a); });
   s.neighbours.state(io);
   io.value(s.drum_speed); io.value(s.step_count); io.value(s.time); io.value(s.rotation_start);
   io.value(s.sprayed); io.value(s.spray_target); io.value(s.droplet_mass); io.value(s.droplets_due);
@@ -79,7 +79,8 @@ void replay_fields(IO& io, R& r) {
   auto& rec = r.rec;
   io.value(rec.steps); io.value(rec.frame_steps); io.vector(rec.hit_start); io.vector(rec.hits);
   io.vector(rec.event_start); io.vector(rec.events); io.vector(rec.open_at_start);
-  io.vector(rec.x); io.vector(rec.v); io.vector(rec.w); io.vector(rec.contacts);
+  for (auto& frame_array : rec.frames) io.vector(frame_array);
+  io.vector(rec.contacts);
   io.vector(rec.x_end);
   io.value(r.cursor); io.value(r.hit_cursor); io.value(r.frame); io.vector(r.open);
   io.value(r.recast);
@@ -176,7 +177,7 @@ void require_consistent(const Simulation::Impl& s) {
     if (!ok)
       throw InputError(std::string("damaged: ") + what + " disagree with the particle count");
   };
-  Simulation::Impl::each_particle_array(s, [&](const auto& a, Sized sized) {
+  Simulation::Impl::each_particle_array(s, [&](const auto& a, Sized sized, auto) {
     need(a.size() == n || (sized == Sized::when_used && a.empty()), "the particle arrays");
   });
   const NeighbourList& nl = s.neighbours;

@@ -16,6 +16,12 @@ inline constexpr std::size_t parallel_threshold = 2000;
 // or may be empty when the scene has no use for it (no liquid, no end walls).
 enum class Sized { always, when_used };
 
+// Whether a replay frame (replay.cpp) holds the array: what the observers and samplers read of a
+// replayed step. Tags, so that only a Vec3 array can be one (frames hold them as floats).
+struct InFrame {};
+struct NotInFrame {};
+template <class Tag> inline constexpr bool in_frame_v = std::is_same_v<Tag, InFrame>;
+
 // The zero of an array's entries, for resizing (Eigen leaves a default Vec3 uninitialised).
 template <class T> T zero_of() {
   if constexpr (std::is_same_v<T, Vec3>) return Vec3::Zero(); else return T{};
@@ -35,20 +41,31 @@ struct Particles {
   std::vector<double> inv_inertia;  // 1 / (2/5 m R^2), solid sphere
   std::vector<int> id;           // stable identity for output
 
-  // Every array above, listed once: resizing, renumbering in space and the checkpoint with its
-  // size checks (simulation.cpp, checkpoint.cpp) all go through this list, so a field added to
-  // the struct and here is carried by each of them. `fn(array, Sized)`; p const or not.
+  // Every array above, listed once: resizing, renumbering in space, the checkpoint with its size
+  // checks (simulation.cpp, checkpoint.cpp) and the replay's frames (replay.cpp) all go through
+  // this list, so a field added to the struct and here is carried by each of them.
+  // `fn(array, Sized, InFrame or NotInFrame)`; p const or not. Positions come first: the replay
+  // matches particles across its seam on the first frame array.
   template <class P, class F> static void each_array(P& p, F&& fn) {
-    fn(p.x, Sized::always); fn(p.v, Sized::always); fn(p.v_end, Sized::always);
-    fn(p.w, Sized::always); fn(p.f, Sized::always); fn(p.torque, Sized::always);
-    fn(p.rolling, Sized::always); fn(p.radius, Sized::always); fn(p.mass, Sized::always);
-    fn(p.inv_mass, Sized::always); fn(p.inv_inertia, Sized::always); fn(p.id, Sized::always);
+    const Sized a = Sized::always;
+    fn(p.x, a, InFrame{}); fn(p.v, a, InFrame{}); fn(p.v_end, a, NotInFrame{});
+    fn(p.w, a, InFrame{}); fn(p.f, a, NotInFrame{}); fn(p.torque, a, NotInFrame{});
+    fn(p.rolling, a, NotInFrame{}); fn(p.radius, a, NotInFrame{}); fn(p.mass, a, NotInFrame{});
+    fn(p.inv_mass, a, NotInFrame{}); fn(p.inv_inertia, a, NotInFrame{});
+    fn(p.id, a, NotInFrame{});
+  }
+  // How many arrays a replay frame holds.
+  static std::size_t frame_arrays() {
+    Particles none;
+    std::size_t k = 0;
+    each_array(none, [&k](auto&, Sized, auto tag) { k += in_frame_v<decltype(tag)>; });
+    return k;
   }
 
   std::size_t size() const { return x.size(); }
 
   void resize(std::size_t n) {
-    each_array(*this, [n](auto& a, Sized) {
+    each_array(*this, [n](auto& a, Sized, auto) {
       a.resize(n, zero_of<typename std::remove_reference_t<decltype(a)>::value_type>());
     });
   }

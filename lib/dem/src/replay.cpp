@@ -12,8 +12,7 @@ std::size_t FlowRecording::bytes() const {
   return hit_start.size() * sizeof(std::int64_t) + hits.size() * sizeof(int) +
          event_start.size() * sizeof(std::int64_t) +
          (events.size() + open_at_start.size()) * sizeof(ContactEvent) +
-         (x.size() + v.size() + w.size() + x_end.size()) * sizeof(Eigen::Vector3f) +
-         contacts.size();
+         frame_values() * sizeof(Eigen::Vector3f) + contacts.size();
 }
 
 void Simulation::Impl::setup_replay() {
@@ -36,17 +35,26 @@ void Simulation::Impl::setup_replay() {
   r.rec.frame_steps = std::max(1L, r.steps_per_revolution / rs.frames_per_revolution);
 }
 
-void Simulation::Impl::store_frame(std::vector<Eigen::Vector3f>& x_out, bool full) {
+// A full frame: every InFrame array and the contact counts; otherwise the positions alone, into
+// x_end (the seam's matching needs nothing else).
+void Simulation::Impl::store_frame(bool full) {
   const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) x_out.push_back(p.x[i].cast<float>());
-  if (!full) return;
   FlowRecording& rec = replay->rec;
+  std::size_t k = 0;
+  Particles::each_array(p, [&](const auto& a, Sized, auto tag) {
+    if constexpr (in_frame_v<decltype(tag)>) {
+      static_assert(std::is_same_v<typename std::decay_t<decltype(a)>::value_type, Vec3>);
+      if (full || k == 0) {
+        std::vector<Eigen::Vector3f>& out = full ? rec.frames[k] : rec.x_end;
+        for (std::size_t i = 0; i < n; ++i) out.push_back(a[i].template cast<float>());
+      }
+      ++k;
+    }
+  });
+  if (!full) return;
   const std::vector<int> c = contacts_per_particle(*this);
-  for (std::size_t i = 0; i < n; ++i) {
-    rec.v.push_back(p.v[i].cast<float>());
-    rec.w.push_back(p.w[i].cast<float>());
+  for (std::size_t i = 0; i < n; ++i)
     rec.contacts.push_back(static_cast<std::uint8_t>(std::min(c[i], 255)));
-  }
 }
 
 namespace {
@@ -125,7 +133,7 @@ void Simulation::Impl::begin_recording(bool steady) {
   r.status.phase = ReplayStatus::Phase::recording;
   r.status.steady_detected = steady;
   r.status.recording_start_revolutions = rotated_revolutions();
-  store_frame(r.rec.x, true);
+  store_frame(true);
   hit_log = &r.rec.hits;
   if (scene.liquid->transfer == LiquidModel::Transfer::per_step)
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -181,10 +189,10 @@ void Simulation::Impl::replay_after_live_step() {
   const long frames = std::max(1L, std::lround(r.settings.record_revolutions *
                                                r.steps_per_revolution / rec.frame_steps));
   if (rec.steps < frames * rec.frame_steps) {
-    if (rec.steps % rec.frame_steps == 0) store_frame(rec.x, true);
+    if (rec.steps % rec.frame_steps == 0) store_frame(true);
     return;
   }
-  store_frame(rec.x_end, false);
+  store_frame(false);
   hit_log = nullptr;
   r.status.phase = Phase::replaying;
   r.status.replay_start_revolutions = rotated_revolutions();
@@ -208,7 +216,8 @@ void Simulation::Impl::reidentify() {
       size_class[i] = static_cast<int>(
           std::lower_bound(sizes.begin(), sizes.end(), p.radius[i]) - sizes.begin());
   }
-  const std::vector<Eigen::Vector3f> start(r.rec.x.begin(), r.rec.x.begin() + n);
+  const std::vector<Eigen::Vector3f> start(r.rec.positions().begin(),
+                                           r.rec.positions().begin() + n);
   std::vector<int> target;
   r.status.mean_match_distance_m =
       match_nearest(r.rec.x_end, start, size_class, 2.0 * p.radius[0],
@@ -228,11 +237,13 @@ void Simulation::Impl::reidentify() {
 void Simulation::Impl::load_frame(long f) {
   Replay& r = *replay;
   const std::size_t n = p.size(), base = static_cast<std::size_t>(f) * n;
-  for (std::size_t i = 0; i < n; ++i) {
-    p.x[i] = r.rec.x[base + i].cast<double>();
-    p.v[i] = r.rec.v[base + i].cast<double>();
-    p.w[i] = r.rec.w[base + i].cast<double>();
-  }
+  std::size_t k = 0;
+  Particles::each_array(p, [&](auto& a, Sized, auto tag) {
+    if constexpr (in_frame_v<decltype(tag)>) {
+      const std::vector<Eigen::Vector3f>& frame = r.rec.frames[k++];
+      for (std::size_t i = 0; i < n; ++i) a[i] = frame[base + i].template cast<double>();
+    }
+  });
   r.frame = f;
 }
 

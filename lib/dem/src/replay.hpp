@@ -7,6 +7,7 @@
 // contact event, where the mechanics cost a force pass over every pair in every step.
 #pragma once
 
+#include "particles.hpp"
 #include "scaleup/dem.hpp"
 
 #include <Eigen/Core>
@@ -36,12 +37,20 @@ struct FlowRecording {
   std::vector<std::int64_t> event_start{0};
   std::vector<ContactEvent> events;        // per step in pair order (the live pass's order)
   std::vector<ContactEvent> open_at_start; // per_step: contacts already open at step 0
-  // Frame f: the state before step f * frame_steps, particle-major (f * n + i). Floats: they
-  // feed samplers and observers, never the liquid balance.
-  std::vector<Eigen::Vector3f> x, v, w;
+  // Frame f: the state before step f * frame_steps, particle-major (f * n + i), one vector per
+  // array Particles::each_array marks InFrame, in its order (positions first). Floats: they feed
+  // samplers and observers, never the liquid balance.
+  std::vector<std::vector<Eigen::Vector3f>> frames =
+      std::vector<std::vector<Eigen::Vector3f>>(Particles::frame_arrays());
+  const std::vector<Eigen::Vector3f>& positions() const { return frames.front(); }
   std::vector<std::uint8_t> contacts;      // contacts per particle (observers, samplers)
   std::vector<Eigen::Vector3f> x_end;      // after the last recorded step
   std::size_t bytes() const;
+  std::size_t frame_values() const {
+    std::size_t total = x_end.size();
+    for (const auto& f : frames) total += f.size();
+    return total;
+  }
 };
 
 struct Replay {

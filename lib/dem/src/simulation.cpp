@@ -100,7 +100,7 @@ void Simulation::Impl::rebuild_neighbours() {
 
 void Simulation::Impl::sort_in_space() {
   const std::vector<int> order = neighbours.cell_order(p);
-  each_particle_array(*this, [&](auto& a, Sized) {
+  each_particle_array(*this, [&](auto& a, Sized, auto) {
     if (a.empty()) return;
     std::remove_reference_t<decltype(a)> sorted(a.size());
     for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = a[order[k]];

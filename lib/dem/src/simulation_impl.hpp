@@ -29,8 +29,9 @@ struct WallHistory {
   std::vector<Vec3> end_rolling_spring;
 
   template <class W, class F> static void each_array(W& w, F&& fn) {
-    fn(w.wall_shear, Sized::always); fn(w.end_shear, Sized::when_used);
-    fn(w.wall_rolling_spring, Sized::when_used); fn(w.end_rolling_spring, Sized::when_used);
+    fn(w.wall_shear, Sized::always, NotInFrame{}); fn(w.end_shear, Sized::when_used, NotInFrame{});
+    fn(w.wall_rolling_spring, Sized::when_used, NotInFrame{});
+    fn(w.end_rolling_spring, Sized::when_used, NotInFrame{});
   }
 };
 
@@ -56,7 +57,8 @@ struct LiquidState {
 
   // The per-particle arrays (the scratch is not state).
   template <class L, class F> static void each_array(L& l, F&& fn) {
-    fn(l.liquid, Sized::when_used); fn(l.dry_mass, Sized::when_used); fn(l.capacity, Sized::when_used);
+    const Sized u = Sized::when_used;
+    fn(l.liquid, u, NotInFrame{}); fn(l.dry_mass, u, NotInFrame{}); fn(l.capacity, u, NotInFrame{});
   }
 };
 
@@ -138,7 +140,7 @@ struct Simulation::Impl : WallHistory, LiquidState, Guards {
   bool flow_is_steady();
   void begin_recording(bool steady);
   void record_contact_events();
-  void store_frame(std::vector<Eigen::Vector3f>& x_out, bool full);
+  void store_frame(bool full);
   void load_frame(long frame);
   void reidentify();
   void replay_transfer(long recorded_step);
