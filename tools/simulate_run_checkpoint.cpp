@@ -24,17 +24,17 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int state_format = 2;  // 1: the bare state object, before issue 15
+constexpr int state_format = 3;  // 1: the bare state object, before issue 15; 2: no fit errors
 
 // Every field of dem::Observables, in declaration order. The structured binding stops the build
 // when Observables gains a field that is not listed here, so that a checkpoint cannot drop one
 // (restored samples once lost surface_fitted and judged another regime).
 template <class O, class F>
 void each_observable(O& o, F&& f) {
-  auto& [angle, bend, speed, coordination, fill, slip, airborne, upper, energy, fitted,
-         measured] = o;
-  f(angle), f(bend), f(speed), f(coordination), f(fill), f(slip), f(airborne), f(upper),
-      f(energy), f(fitted), f(measured);
+  auto& [angle, bend, angle_error, bend_error, speed, coordination, fill, slip, airborne, upper,
+         energy, fitted, measured] = o;
+  f(angle), f(bend), f(angle_error), f(bend_error), f(speed), f(coordination), f(fill), f(slip),
+      f(airborne), f(upper), f(energy), f(fitted), f(measured);
 }
 
 // JSON has no NaN; an unmeasured number (NaN) becomes null and comes back as NaN.

@@ -197,7 +197,7 @@ TEST_CASE("a damaged checkpoint or invocation.json is refused with one line nami
        [](const fs::path& d) {
          write_bytes(d / "checkpoints/lab_seed1.state.json", lab_state(d).dump());
        },
-       "lab_seed1.state.json: run state format 1 (no format or checksum), this build reads 2"},
+       "lab_seed1.state.json: run state format 1 (no format or checksum), this build reads 3"},
       {"seed_missing", edit_options([](json& o) { o.erase("seed"); }),
        "invocation.json: options.seed: missing (damaged; start the run again without --resume)"},
       {"replicates_text", edit_options([](json& o) { o["replicates"] = "two"; }),

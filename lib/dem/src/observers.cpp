@@ -10,9 +10,15 @@
 namespace scaleup::dem {
 namespace {
 
-// Least-squares polynomial y = c0 + c1 x (+ c2 x^2) through the surface points.
-Eigen::Vector3d fit_polynomial(const std::vector<double>& x, const std::vector<double>& y,
-                               int degree) {
+// Least-squares polynomial y = c0 + c1 x (+ c2 x^2) through the surface points, with the
+// covariance of its coefficients, s^2 (A^T A)^-1 with s^2 the residual variance (needs more
+// points than coefficients).
+struct PolynomialFit {
+  Eigen::Vector3d coefficients = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+};
+PolynomialFit fit_polynomial(const std::vector<double>& x, const std::vector<double>& y,
+                             int degree) {
   const int m = degree + 1;
   Eigen::MatrixXd a(x.size(), m);
   Eigen::VectorXd b(x.size());
@@ -20,9 +26,13 @@ Eigen::Vector3d fit_polynomial(const std::vector<double>& x, const std::vector<d
     for (int c = 0; c < m; ++c) a(k, c) = std::pow(x[k], c);
     b(k) = y[k];
   }
-  Eigen::Vector3d out = Eigen::Vector3d::Zero();
-  out.head(m) = a.colPivHouseholderQr().solve(b);
-  return out;
+  PolynomialFit fit;
+  const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
+  fit.coefficients.head(m) = c;
+  const double dof = static_cast<double>(x.size()) - m;
+  const double s2 = (a * c - b).squaredNorm() / dof;
+  fit.covariance.topLeftCorner(m, m) = s2 * (a.transpose() * a).inverse();
+  return fit;
 }
 
 // Area of the drum's cross-section (circle of radius r about 0) below the line y = a + b x.
@@ -115,13 +125,20 @@ FreeSurface fit_free_surface(const Simulation::Impl& s, const std::vector<int>& 
       cy.push_back(ys[k]);
     }
   if (cx.size() < 4) return f;
-  const Eigen::Vector3d line = fit_polynomial(cx, cy, 1);
-  const Eigen::Vector3d quad = fit_polynomial(cx, cy, 2);
+  const PolynomialFit line = fit_polynomial(cx, cy, 1);
+  const PolynomialFit quad = fit_polynomial(cx, cy, 2);
   f.valid = true;
-  f.intercept_m = line[0];
-  f.slope = line[1];
-  f.bend_rad = std::abs(std::atan(quad[1] + 2.0 * quad[2] * cx.back()) -
-                        std::atan(quad[1] + 2.0 * quad[2] * cx.front()));
+  f.intercept_m = line.coefficients[0];
+  f.slope = line.coefficients[1];
+  f.slope_error = std::sqrt(line.covariance(1, 1));
+  // bend = |atan(u1) - atan(u0)|, u = c1 + 2 c2 x at the ends; its error from the covariance of
+  // (c1, c2) through the gradient of that difference.
+  const double c1 = quad.coefficients[1], c2 = quad.coefficients[2];
+  const double x0 = cx.front(), x1 = cx.back(), u0 = c1 + 2.0 * c2 * x0, u1 = c1 + 2.0 * c2 * x1;
+  f.bend_rad = std::abs(std::atan(u1) - std::atan(u0));
+  const Eigen::Vector2d g(1.0 / (1.0 + u1 * u1) - 1.0 / (1.0 + u0 * u0),
+                          2.0 * x1 / (1.0 + u1 * u1) - 2.0 * x0 / (1.0 + u0 * u0));
+  f.bend_error_rad = std::sqrt(std::max(0.0, g.dot(quad.covariance.block<2, 2>(1, 1) * g)));
   return f;
 }
 
@@ -163,6 +180,8 @@ Observables observe(const Simulation& sim) {
     o.fill_level = fill_level_below(s, f.intercept_m, f.slope, f.mean_diameter_m);
     o.fill_measured = o.fill_level > 0.0;
     o.surface_bend_deg = f.bend_rad * 180.0 / M_PI;
+    o.angle_error_deg = f.slope_error / (1.0 + f.slope * f.slope) * 180.0 / M_PI;
+    o.bend_error_deg = f.bend_error_rad * 180.0 / M_PI;
     // Airborne means thrown clear of the bed: a surface particle between two contacts is not.
     int thrown = 0;
     for (std::size_t i = 0; i < n; ++i)
@@ -178,7 +197,10 @@ std::string judge_regime(const std::vector<Observables>& samples, double froude)
   // rides above the axis; cataracting when more than 5 % is airborne; static when nothing moves;
   // slipping when wall-touching particles lag the wall by more than half its speed; slumping when
   // the surface angle swings by more than 3 degrees (standard deviation) between samples;
-  // cascading when the surface bends by more than 10 degrees; rolling otherwise.
+  // cascading when the surface bends by more than 10 degrees; rolling otherwise. A swing or a
+  // bend must also exceed twice what the fits scatter by themselves (the samples' RMS standard
+  // error): the top of a bed of a few hundred spheres is rough, and at D/d 16 its eight surface
+  // columns fix the angle to about 3.5 degrees, which the 3-degree test alone called slumping.
   if (samples.empty()) return "unknown";
   auto mean = [&](auto field) {
     double sum = 0.0;
@@ -186,16 +208,20 @@ std::string judge_regime(const std::vector<Observables>& samples, double froude)
     return sum / samples.size();
   };
   // The surface statistics use only the samples where a surface was found.
-  double angle = 0.0, bend = 0.0;
+  double angle = 0.0, bend = 0.0, angle_noise = 0.0, bend_noise = 0.0;
   int fitted = 0;
   for (const Observables& o : samples)
     if (o.surface_fitted) {
       angle += o.angle_of_repose_deg;
       bend += o.surface_bend_deg;
+      angle_noise += o.angle_error_deg * o.angle_error_deg;
+      bend_noise += o.bend_error_deg * o.bend_error_deg;
       ++fitted;
     }
   angle = fitted ? angle / fitted : 0.0;
   bend = fitted ? bend / fitted : 0.0;
+  angle_noise = fitted ? std::sqrt(angle_noise / fitted) : 0.0;
+  bend_noise = fitted ? std::sqrt(bend_noise / fitted) : 0.0;
   double var = 0.0;
   for (const Observables& o : samples)
     if (o.surface_fitted) var += std::pow(o.angle_of_repose_deg - angle, 2);
@@ -205,8 +231,8 @@ std::string judge_regime(const std::vector<Observables>& samples, double froude)
   if (froude <= 0.0 || mean([](const Observables& o) { return o.mean_speed_m_per_s; }) < 1e-4)
     return "static";
   if (mean([](const Observables& o) { return o.wall_slip_ratio; }) > 0.5) return "slipping";
-  if (angle_std > 3.0) return "slumping";
-  if (bend > 10.0) return "cascading";
+  if (angle_std > std::max(3.0, 2.0 * angle_noise)) return "slumping";
+  if (bend > std::max(10.0, 2.0 * bend_noise)) return "cascading";
   return "rolling";
 }
 

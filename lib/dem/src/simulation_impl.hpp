@@ -152,6 +152,7 @@ struct FreeSurface {
   bool valid = false;
   double intercept_m = 0.0, slope = 0.0;
   double bend_rad = 0.0;          // slope change across it (quadratic fit)
+  double slope_error = 0.0, bend_error_rad = 0.0;  // standard errors of the two fits
   double mean_diameter_m = 0.0;
 };
 std::vector<int> contacts_per_particle(const Simulation::Impl& s);

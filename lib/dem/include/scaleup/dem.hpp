@@ -258,6 +258,10 @@ inline constexpr double max_overlap_fraction = 0.25;  // of the smaller radius o
 struct Observables {
   double angle_of_repose_deg;    // dynamic angle of the free surface (cross-section fit)
   double surface_bend_deg;       // slope change across the surface (quadratic fit); 0 = flat
+  // Standard errors of those two fits: how far the rough top of a few hundred spheres lets them
+  // scatter by themselves (judge_regime holds a swing or a bend to them).
+  double angle_error_deg;
+  double bend_error_deg;
   double mean_speed_m_per_s;
   double coordination_number;    // contacts per particle (particle-particle and wall)
   double fill_level;             // bed cross-section below the free surface / drum cross-section

@@ -1,0 +1,51 @@
+// judge_regime (lib/dem/src/observers.cpp) on samples built by hand: the criteria as the README
+// states them, and a swing or a bend that the surface fits make by themselves not taken for the
+// bed's. The fit errors come from observe(): the standard errors of the line and quadratic fits.
+#include "scaleup/dem.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+using namespace scaleup::dem;
+
+namespace {
+
+// A rolling bed's samples: angle 35 degrees plus a swing alternating +-swing_deg, flat to within
+// bend_deg, each fit scattering by angle_error_deg and bend_error_deg.
+std::vector<Observables> samples(double swing_deg, double bend_deg, double angle_error_deg,
+                                 double bend_error_deg) {
+  std::vector<Observables> out;
+  for (int k = 0; k < 40; ++k) {
+    Observables o{};
+    o.surface_fitted = true;
+    o.angle_of_repose_deg = 35.0 + (k % 2 ? swing_deg : -swing_deg);
+    o.surface_bend_deg = bend_deg;
+    o.angle_error_deg = angle_error_deg;
+    o.bend_error_deg = bend_error_deg;
+    o.mean_speed_m_per_s = 0.05;
+    o.wall_slip_ratio = 0.1;
+    out.push_back(o);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("regime: a swing or a bend beyond its threshold and the fits' own scatter", "[dem][regime]") {
+  const double fr = 0.01;
+  CHECK(judge_regime(samples(1.0, 3.0, 0.5, 1.0), fr) == "rolling");
+  // A 4-degree swing (std about 4.05) with fits good to 0.5 degrees: the bed avalanches.
+  CHECK(judge_regime(samples(4.0, 3.0, 0.5, 1.0), fr) == "slumping");
+  // The same swing where each fit scatters by 3.5 degrees (eight surface columns, D/d 16):
+  // within twice that, so not the bed's.
+  CHECK(judge_regime(samples(4.0, 3.0, 3.5, 1.0), fr) == "rolling");
+  CHECK(judge_regime(samples(1.0, 14.0, 0.5, 2.0), fr) == "cascading");
+  CHECK(judge_regime(samples(1.0, 14.0, 0.5, 8.0), fr) == "rolling");
+  // The other criteria come first, unchanged.
+  std::vector<Observables> slipping = samples(1.0, 3.0, 0.5, 1.0);
+  for (Observables& o : slipping) o.wall_slip_ratio = 0.7;
+  CHECK(judge_regime(slipping, fr) == "slipping");
+  CHECK(judge_regime(samples(1.0, 3.0, 0.5, 1.0), 0.0) == "static");
+}
