@@ -32,6 +32,7 @@ nlohmann::json steady_flow_log_json(const dem::Simulation& sim) {
 struct Averages {
   double angle_deg = 0, angle_std_deg = 0, bend_deg = 0, speed = 0, coordination = 0, slip = 0,
          airborne = 0, upper_half = 0;
+  double angle_error_deg = 0, bend_error_deg = 0;  // RMS of the fits' standard errors
   int samples = 0, fitted = 0;
 };
 
@@ -48,6 +49,8 @@ Averages average(const std::vector<dem::Observables>& window) {
     if (!surface_found(o)) continue;
     angles.push_back(o.angle_of_repose_deg);
     a.bend_deg += o.surface_bend_deg;
+    a.angle_error_deg += o.angle_error_deg * o.angle_error_deg;
+    a.bend_error_deg += o.bend_error_deg * o.bend_error_deg;
   }
   const double n = std::max(1, a.samples);
   a.speed /= n;
@@ -60,6 +63,8 @@ Averages average(const std::vector<dem::Observables>& window) {
   for (double x : angles) a.angle_deg += x;
   a.angle_deg /= a.fitted;
   a.bend_deg /= a.fitted;
+  a.angle_error_deg = std::sqrt(a.angle_error_deg / a.fitted);
+  a.bend_error_deg = std::sqrt(a.bend_error_deg / a.fitted);
   double var = 0;
   for (double x : angles) var += (x - a.angle_deg) * (x - a.angle_deg);
   a.angle_std_deg = a.fitted > 1 ? std::sqrt(var / (a.fitted - 1)) : 0.0;
@@ -144,6 +149,9 @@ RunResult finish_run(const dem::Scene& scene, const RunOptions& options, dem::Si
   s["angle_of_repose_deg"] = or_null(avg.fitted > 0, avg.angle_deg);
   s["angle_of_repose_std_deg"] = or_null(avg.fitted > 0, avg.angle_std_deg);
   s["surface_bend_deg"] = or_null(avg.fitted > 0, avg.bend_deg);
+  // What the fits scatter by themselves, which the regime's swing and bend are held to.
+  s["angle_fit_error_deg"] = or_null(avg.fitted > 0, avg.angle_error_deg);
+  s["bend_fit_error_deg"] = or_null(avg.fitted > 0, avg.bend_error_deg);
   s["mean_speed_m_per_s"] = avg.speed;
   s["coordination_number"] = avg.coordination;
   s["wall_slip_ratio"] = avg.slip;

@@ -38,9 +38,9 @@ TEST_CASE("regime: a swing or a bend beyond its threshold and the fits' own scat
   CHECK(judge_regime(samples(1.0, 3.0, 0.5, 1.0), fr) == "rolling");
   // A 4-degree swing (std about 4.05) with fits good to 0.5 degrees: the bed avalanches.
   CHECK(judge_regime(samples(4.0, 3.0, 0.5, 1.0), fr) == "slumping");
-  // The same swing where each fit scatters by 3.5 degrees (eight surface columns, D/d 16):
+  // The same swing where each fit scatters by 5.2 degrees (measured at D/d 16, observers.cpp):
   // within twice that, so not the bed's.
-  CHECK(judge_regime(samples(4.0, 3.0, 3.5, 1.0), fr) == "rolling");
+  CHECK(judge_regime(samples(4.0, 3.0, 5.2, 1.0), fr) == "rolling");
   CHECK(judge_regime(samples(1.0, 14.0, 0.5, 2.0), fr) == "cascading");
   CHECK(judge_regime(samples(1.0, 14.0, 0.5, 8.0), fr) == "rolling");
   // The other criteria come first, unchanged.

@@ -199,8 +199,10 @@ std::string judge_regime(const std::vector<Observables>& samples, double froude)
   // the surface angle swings by more than 3 degrees (standard deviation) between samples;
   // cascading when the surface bends by more than 10 degrees; rolling otherwise. A swing or a
   // bend must also exceed twice what the fits scatter by themselves (the samples' RMS standard
-  // error): the top of a bed of a few hundred spheres is rough, and at D/d 16 its eight surface
-  // columns fix the angle to about 3.5 degrees, which the 3-degree test alone called slumping.
+  // error): the top of a bed of a few hundred spheres is rough. Measured at 10 rpm in a 20 cm
+  // slice (`scaleup simulate`, summary angle_fit_error_deg and bend_fit_error_deg): at D/d 16
+  // the fits scatter by 5.2 degrees in angle and 41 in bend (the samples' angle std 5.7, which
+  // the 3-degree test alone called slumping); at D/d 32 by 1.1 and 7.6 (std 1.2).
   if (samples.empty()) return "unknown";
   auto mean = [&](auto field) {
     double sum = 0.0;
