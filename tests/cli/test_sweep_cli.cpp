@@ -19,13 +19,13 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace scaleup::testing::cli;
 
-// The tiny verify case at twice its spray rate: a sweep point sprays for 3 s whatever its speed
-// (one revolution at 20 rpm), which is all these tests of the sweep's files need.
+// The tiny verify case at four times its spray rate: a sweep point sprays for 1.5 s whatever its
+// speed (half a revolution at 20 rpm), which is all these tests of the sweep's files need.
 const std::string& fast_spray_lab() {
   static const std::string path = [] {
     nlohmann::json input =
         nlohmann::json::parse(slurp(std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json"));
-    input["spray"]["flow_rate"] = "36 L/h";
+    input["spray"]["flow_rate"] = "72 L/h";
     const fs::path p = scratch_dir("sweep_cli") / "fast_spray_lab.json";
     std::ofstream(p) << input.dump(2);
     return p.string();
