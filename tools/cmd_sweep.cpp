@@ -7,6 +7,7 @@
 #include "output_files.hpp"
 #include "scaleup/dem.hpp"
 #include "svg_plot.hpp"
+#include "verify_report.hpp"
 #include "verify_runs.hpp"
 
 #include "scaleup/rsd.hpp"
@@ -109,20 +110,6 @@ DrumSetting read_lab(const SweepOptions& o, dem::ModelSettings& dem) {
   dem = dem::read_model_settings(dem_block);
   if (o.out_dir.empty() && !o.dry_run) throw InputError("--out: missing (the sweep directory)");
   return read_drum_setting(input);
-}
-
-// Mean and standard deviation (n - 1; null with one run) of the numbers among `values`.
-json mean_and_spread(const std::vector<json>& values) {
-  std::vector<double> x;
-  for (const json& v : values)
-    if (v.is_number()) x.push_back(v.get<double>());
-  if (x.empty()) return {{"mean", json()}, {"sd", json()}, {"runs", 0}};
-  double mean = 0.0, squares = 0.0;
-  for (double v : x) mean += v / static_cast<double>(x.size());
-  for (double v : x) squares += (v - mean) * (v - mean);
-  const json sd = x.size() > 1 ? json(std::sqrt(squares / static_cast<double>(x.size() - 1)))
-                               : json();
-  return {{"mean", mean}, {"sd", sd}, {"runs", x.size()}};
 }
 
 json curve_json(const rsd::Curve& c) { return {{"revolutions", c.revolutions}, {"rsd", c.rsd}}; }

@@ -34,13 +34,7 @@ std::string fmt_row(const std::string& name, const std::string& lab, const std::
   return b;
 }
 
-json mean_of(const std::vector<json>& values) {
-  double sum = 0;
-  int n = 0;
-  for (const json& v : values)
-    if (v.is_number()) sum += v.get<double>(), ++n;
-  return n > 0 ? json(sum / n) : json();
-}
+json mean_of(const std::vector<json>& values) { return mean_and_spread(values)["mean"]; }
 
 // Which filling (mechanics run) each run of one scale belongs to: the index of its filling seed
 // among the scale's distinct ones, in order of appearance.
@@ -148,6 +142,20 @@ json verdict_json(const rsd::ScaleUpVerdict& sv, const rsd::VerdictOptions& o) {
 }
 
 }  // namespace
+
+json mean_and_spread(const std::vector<json>& values) {
+  std::vector<double> x;
+  for (const json& v : values)
+    if (v.is_number()) x.push_back(v.get<double>());
+  if (x.empty()) return {{"mean", json()}, {"sd", json()}, {"runs", 0}};
+  double sum = 0.0, squares = 0.0;
+  for (double v : x) sum += v;
+  const double mean = sum / static_cast<double>(x.size());
+  for (double v : x) squares += (v - mean) * (v - mean);
+  const json sd = x.size() > 1 ? json(std::sqrt(squares / static_cast<double>(x.size() - 1)))
+                               : json();
+  return {{"mean", mean}, {"sd", sd}, {"runs", x.size()}};
+}
 
 std::string against_paper_band(double rsd) {
   return rsd < paper_rsd_low ? "below" : rsd > paper_rsd_high ? "above" : "within";

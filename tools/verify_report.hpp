@@ -34,6 +34,11 @@ struct ScaleRuns {
 nlohmann::json analyse_scales(const std::vector<ScaleRuns>& scales,
                               const rsd::VerdictOptions& options);
 
+// Mean and standard deviation (n - 1; null with one run) of the numbers among one figure's
+// values over replicate runs (nulls are runs without it), and how many there were: verify's
+// per-scale summaries and sweep's per-point rows.
+nlohmann::json mean_and_spread(const std::vector<nlohmann::json>& values);
+
 // "within", "above" or "below" the paper's 0.09-0.109 band.
 std::string against_paper_band(double rsd);
 
