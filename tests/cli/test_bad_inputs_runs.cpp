@@ -111,6 +111,9 @@ const std::vector<Case>& verify_cases() {
       lab("dem", "{\"bogus\": 1}", "dem.bogus"),
       lab("dem", deep_object()),
       lab("dem", "{\"transfer_coefficient\": \"inf\"}", "dem.transfer_coefficient"),
+      // One bound for every reader of the transfer law (dem::read_transfer_law), as scene files.
+      lab("dem", "{\"transfer_coefficient\": 0.9}", "dem.transfer_coefficient"),
+      lab("dem", "{\"transfer\": \"sometimes\"}", "dem.transfer"),
       {"verify: FIFO as the input (must not hang)",
        joined({"verify", "input.fifo", "--scale", "2", "--dry-run"}, tiny), "input.fifo", {},
        make_fifo},

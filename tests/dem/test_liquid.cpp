@@ -188,3 +188,37 @@ TEST_CASE("the experiment sampler takes the top layer near each sampling point",
   CHECK(profile.size() == 10);
   CHECK(profile.front() > 40.0 * unit / dry);
 }
+
+TEST_CASE("set_transfer_coefficient changes kappa from the next step on, within its bounds",
+          "[dem][liquid][transfer]") {
+  // The resting column of the per_step case above: the difference falls by (1 - 2 kappa) a step.
+  Scene s = open_space(0.5, 0.8, 0.0);
+  s.liquid = LiquidModel{};
+  s.liquid->transfer = LiquidModel::Transfer::per_step;
+  s.drum_diameter_m = 100.0;
+  s.gravity_m_per_s2 = 9.81;
+  const double r = 0.5 * s.particle_size.mean_m;
+  const double capacity = 0.6e-3 * particle_mass(r, s.particle) * 1000.0;
+  std::vector<ParticleState> two(2);
+  two[0].position = Vec3(0.0, -50.0 + 0.9999 * r, 0.5);
+  two[1].position = Vec3(0.0, -50.0 + 2.9997 * r, 0.5);
+  two[0].radius_m = two[1].radius_m = r;
+  two[1].liquid_kg = 2.0 * capacity;
+  Simulation sim(s, two);
+  sim.step(200);
+  sim.set_transfer_coefficient(0.03);
+  CHECK(sim.scene().liquid->transfer_coefficient == 0.03);
+  sim.step(200);
+  REQUIRE(sim.touching_pairs() == 1);
+  const double expected = 2.0 * capacity * std::pow(1.0 - 0.02, 200) * std::pow(1.0 - 0.06, 200);
+  // The difference of two contents near capacity (1e-4 kg) after 400 steps: rounding leaves it
+  // good to about 1e-17 kg, 1e-6 of its 1.7e-11 kg.
+  CHECK(sim.liquid_kg()[1] - sim.liquid_kg()[0] == Approx(expected).epsilon(1e-5));
+  CHECK_THROWS_AS(sim.set_transfer_coefficient(0.6), scaleup::InputError);
+  CHECK_THROWS_AS(sim.set_transfer_coefficient(-0.01), scaleup::InputError);
+  CHECK_THROWS_AS(sim.set_transfer_coefficient(NAN), scaleup::InputError);
+  CHECK(sim.scene().liquid->transfer_coefficient == 0.03);
+  Scene dry = open_space(0.5);
+  Simulation no_liquid(dry, std::vector<ParticleState>(1));
+  CHECK_THROWS_AS(no_liquid.set_transfer_coefficient(0.01), scaleup::InputError);
+}

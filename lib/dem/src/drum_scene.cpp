@@ -49,7 +49,12 @@ ModelSettings read_model_settings(const json& block) {
   for (auto [key, material] : {std::pair{"particle", &s.particle}, std::pair{"wall", &s.wall}})
     if (const auto m = in.optional_object(key))
       *material = read_material(*m, *material, MaterialKeys::missing_from_defaults, false);
-  if (auto k = in.optional_number("transfer_coefficient")) s.transfer_coefficient = *k;
+  LiquidModel law;
+  law.transfer_coefficient = s.transfer_coefficient;
+  law.transfer = s.transfer;
+  read_transfer_law(in, law);
+  s.transfer_coefficient = law.transfer_coefficient;
+  s.transfer = law.transfer;
   if (auto d = in.optional_quantity("droplet_diameter", Dimension::length))
     s.droplet_diameter_m = *d;
   if (auto rho = in.optional_quantity("liquid_density", Dimension::density))
@@ -62,6 +67,7 @@ json to_json(const ModelSettings& s) {
   return {{"particle", material_json(s.particle)},
           {"wall", material_json(s.wall)},
           {"transfer_coefficient", s.transfer_coefficient},
+          {"transfer", transfer_name(s.transfer)},
           {"droplet_diameter_m", s.droplet_diameter_m},
           {"liquid_density_kg_per_m3", s.liquid_density_kg_per_m3},
           {"source", "Shen et al. Table 1 (shear modulus 2e6 Pa, Poisson 0.25, restitution 0.5, "
@@ -189,6 +195,7 @@ DrumScene scene_for_drum(const DrumSetting& drum, const Fidelity& f, const Model
   LiquidModel liquid;
   liquid.pore_volume_m3_per_kg = drum.material.pore_volume_m3_per_kg;
   liquid.transfer_coefficient = settings.transfer_coefficient;
+  liquid.transfer = settings.transfer;
   if (f.replay_revolutions) {
     // Replay carries liquid over recorded mechanics, so the mechanics must not depend on it.
     liquid.mass_follows_liquid = false;

@@ -121,3 +121,17 @@ void Simulation::Impl::transfer_step() {
 }
 
 }  // namespace scaleup::dem
+
+namespace scaleup::dem {
+
+void Simulation::set_transfer_coefficient(double kappa) {
+  Impl& s = *impl_;
+  if (!s.scene.liquid) throw InputError("transfer_coefficient: this scene has no liquid model");
+  if (!(kappa >= 0.0 && kappa <= LiquidModel::max_transfer_coefficient))
+    throw InputError("transfer_coefficient = " + show_value(nlohmann::json(kappa)) +
+                     ": must lie in [0, 0.5] (kappa > 0.5 overshoots equal contents)");
+  // The transfer passes read kappa from the scene at every step: nothing else holds it.
+  s.scene.liquid->transfer_coefficient = kappa;
+}
+
+}  // namespace scaleup::dem

@@ -93,3 +93,24 @@ TimeStepPlan plan_time_step(const Scene& scene) {
 }
 
 }  // namespace scaleup::dem
+
+namespace scaleup::dem {
+
+const char* transfer_name(LiquidModel::Transfer mode) {
+  return mode == LiquidModel::Transfer::per_step ? "per_step" : "per_contact";
+}
+
+void read_transfer_law(const InputObject& in, LiquidModel& law) {
+  if (const auto k = in.optional_number("transfer_coefficient", Bound::non_negative)) {
+    if (*k > LiquidModel::max_transfer_coefficient)
+      in.fail("transfer_coefficient", "must be at most 0.5 (kappa > 0.5 overshoots equal contents)");
+    law.transfer_coefficient = *k;
+  }
+  if (const auto mode = in.optional_text("transfer")) {
+    if (*mode == "per_contact") law.transfer = LiquidModel::Transfer::per_contact;
+    else if (*mode == "per_step") law.transfer = LiquidModel::Transfer::per_step;
+    else in.fail("transfer", "expected \"per_contact\" or \"per_step\"");
+  }
+}
+
+}  // namespace scaleup::dem

@@ -259,7 +259,8 @@ void Simulation::Impl::replay_step() {
   ++step_count;
   time += dt;
   if (scene.spray && !spray_end && time - rotation_start >= scene.spray->start_delay_s) {
-    if (rec.hits.empty())
+    // Recast droplets need no recorded recipient (a recording made before the spray has none).
+    if (rec.hits.empty() && !r.recast)
       throw GuardTripped("replay: the recording holds no droplet, but the spray is still on; "
                          "record more revolutions (replay.record_revolutions)");
     // Droplets are due at the live rate; each goes to the next recorded recipient of this step

@@ -170,13 +170,7 @@ ReplaySettings read_replay(const InputObject& in) {
 LiquidModel read_liquid(const InputObject& in) {
   LiquidModel lq;
   lq.pore_volume_m3_per_kg = in.quantity("pore_volume", Dimension::specific_volume);
-  lq.transfer_coefficient = in.optional_number("transfer_coefficient", Bound::non_negative).value_or(0.01);
-  if (lq.transfer_coefficient > 0.5)
-    in.fail("transfer_coefficient", "must be at most 0.5 (kappa > 0.5 overshoots equal contents)");
-  const std::string mode = in.optional_text("transfer").value_or("per_contact");
-  if (mode == "per_contact") lq.transfer = LiquidModel::Transfer::per_contact;
-  else if (mode == "per_step") lq.transfer = LiquidModel::Transfer::per_step;
-  else in.fail("transfer", "expected \"per_contact\" or \"per_step\"");
+  read_transfer_law(in, lq);
   lq.mass_follows_liquid = in.flag("mass_follows_liquid", true);
   in.reject_unknown();
   return lq;

@@ -91,7 +91,10 @@ struct LiquidModel {
   double transfer_coefficient = 0.01;             // kappa (Sec. 3)
   enum class Transfer { per_contact, per_step } transfer = Transfer::per_contact;
   bool mass_follows_liquid = true;                // dynamics use dry + liquid mass
+  // Above 0.5 one transfer moves more than half the difference: it overshoots equal contents.
+  static constexpr double max_transfer_coefficient = 0.5;
 };
+const char* transfer_name(LiquidModel::Transfer mode);  // "per_contact", "per_step"
 
 // Replay of the steady flow (issue 6): once the bed's kinetic energy and surface angle are
 // steady over a revolution, the mechanics of record_revolutions more are recorded (droplet
@@ -184,6 +187,10 @@ Scene read_scene(const nlohmann::json& scene_json);
 enum class MaterialKeys { all_required, missing_from_defaults };
 Material read_material(const InputObject& in, const Material& defaults, MaterialKeys keys,
                        bool with_density);
+// The transfer law's keys, "transfer_coefficient" (kappa, 0 to max_transfer_coefficient) and
+// "transfer" ("per_contact" or "per_step"), with one set of bounds for scene files, a lab case's
+// "dem" block and calibration files; a key not given keeps `law`'s value.
+void read_transfer_law(const InputObject& in, LiquidModel& law);
 
 // What a run of the scene costs, estimated before anything is allocated. InputError (naming
 // particles.count or fill_level, run.revolutions or run.settle) when it exceeds the limits below
@@ -359,6 +366,10 @@ class Simulation {
   // from a replaying state they cost a replay, not the mechanics.
   void reseed_droplets(std::uint64_t seed);
   bool recasting_replay_droplets() const;  // replaying with droplets cast anew
+  // kappa from the next step on, for the candidates `scaleup calibrate` replays over one recorded
+  // flow. scene() carries the new value, so a checkpoint saved afterwards loads into a scene with
+  // it. InputError without a liquid model or outside [0, 0.5] (the scene files' bounds).
+  void set_transfer_coefficient(double kappa);
   // The wait for steady flow, one row per finished revolution: the means its test compared.
   struct RevolutionMeans {
     double kinetic_energy_j = 0, kinetic_energy_error_j = 0;  // mean and its standard error
@@ -436,10 +447,11 @@ nlohmann::json to_json(const Fidelity& fidelity);
 struct ModelSettings {
   Material particle, wall;
   double transfer_coefficient = 0.01;  // kappa, Sec. 3
+  LiquidModel::Transfer transfer = LiquidModel::Transfer::per_contact;
   double droplet_diameter_m = 1e-3;    // the paper gives none
   double liquid_density_kg_per_m3 = 1000.0;
 };
-// Reads {"particle": {...}, "wall": {...}, "transfer_coefficient", "droplet_diameter",
+// Reads {"particle": {...}, "wall": {...}, "transfer_coefficient", "transfer", "droplet_diameter",
 // "liquid_density"}; material keys shear_modulus, poisson_ratio, restitution, static_friction,
 // rolling_friction. Null: the defaults. InputError names "dem.<key>".
 ModelSettings read_model_settings(const nlohmann::json& dem_block);
