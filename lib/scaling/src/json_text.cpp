@@ -90,7 +90,7 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& origin)
   }
 }
 
-nlohmann::json read_json_file(const std::string& path) {
+std::string read_input_file(const std::string& path) {
   const std::string shown = excerpt(path, 200);
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
@@ -117,7 +117,12 @@ nlohmann::json read_json_file(const std::string& path) {
   }
   ::close(fd);
   text.resize(got);
-  nlohmann::json value = parse_json_text(text, shown);
+  return text;
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  const std::string shown = excerpt(path, 200);
+  nlohmann::json value = parse_json_text(read_input_file(path), shown);
   // Every input file of scaleup is one object; say so with the file's name rather than "input".
   if (!value.is_object())
     throw InputError(shown + ": expected a JSON object at the top, not " + show_value(value));

@@ -105,6 +105,10 @@ inline constexpr std::size_t max_input_depth = 64;
 // naming `origin` and where in the text it is.
 nlohmann::json parse_json_text(std::string_view text, const std::string& origin);
 
+// A regular file's bytes, at most max_input_bytes; a FIFO, device or directory is refused without
+// reading it (InputError naming the path).
+std::string read_input_file(const std::string& path);
+
 // A regular file's JSON object (a FIFO, device or directory is refused without reading it; so is
 // a top-level value that is not an object, which no scaleup input is).
 nlohmann::json read_json_file(const std::string& path);
