@@ -272,4 +272,60 @@ struct FroudeFit {
 FroudeFit fit_rsd_against_log_froude(std::span<const double> froude, std::span<const double> rsd,
                                      double confidence_level = 0.95);
 
+// ---------------------------------------------------------------------------------------------
+// Fitting the liquid-transfer law to measurements (`scaleup calibrate`)
+// ---------------------------------------------------------------------------------------------
+
+// An RSD at one time of the process, measured or simulated, with its standard uncertainty.
+struct RsdPoint {
+  double time_s = 0.0;  // since the spray started
+  double rsd = 0.0;
+  double sigma = 0.0;   // one standard uncertainty of rsd, >= 0
+};
+
+// The standard error of an RSD estimated from n values of a normal population,
+// cv sqrt((1 + 2 cv^2) / (2 (n - 1))): McKay's approximation (J. R. Stat. Soc. 95:695, 1932), in
+// the large-sample form of Vangel (Am. Stat. 50:21, 1996). Needs n >= 2 and a finite rsd >= 0.
+double rsd_standard_error(double rsd, std::size_t n);
+
+// chi^2 = sum_k (measured_k - model_k)^2 / (sigma_measured_k^2 + sigma_model_k^2), the two paired
+// by index (equal lengths, equal times). A point whose two sigmas are both 0 is refused.
+double rsd_misfit(std::span<const RsdPoint> measured, std::span<const RsdPoint> model);
+
+// The same with errors correlated between times, as the points of one run's curve are (a filling
+// that mixes fast lies low at every time): chi^2 = d^T C^-1 d, C_ij = rho_ij s_i s_j with s_i^2
+// the two sigmas' squares summed. `correlation` is row-major n x n, symmetric with a unit
+// diagonal and positive definite (shrunk_correlation gives one); empty, it is the identity.
+double rsd_misfit(std::span<const RsdPoint> measured, std::span<const RsdPoint> model,
+                  std::span<const double> correlation);
+
+// The correlation between times of replicate curves (replicates[r][t], at least 2 replicates of
+// equal length), shrunk toward the identity as (1 - lambda) R + lambda I (the target of Ledoit &
+// Wolf, J. Multivar. Anal. 88:365, 2004, at a fixed weight 0 < lambda <= 1), so that even two
+// replicates give a positive-definite matrix. A time at which the replicates agree exactly
+// correlates with no other.
+std::vector<double> shrunk_correlation(const std::vector<std::vector<double>>& replicates,
+                                       double lambda);
+
+// chi^2 of one parameter p profiled on a grid, and what the data say about p. The grid's chi^2 is
+// joined by a Steffen spline in log10 p (monotone between nodes, so it shows no minimum the nodes
+// do not), and the interval is where chi^2 <= chi^2_min + 3.84 s^2: the 95 % profile-likelihood
+// interval of one parameter (Wilks), with s^2 = max(1, chi^2_min / (n - 1)) widening it when the
+// model misses the data by more than their errors (Birge ratio; n measured points).
+struct ProfileFit {
+  bool identifiable = false;  // chi^2 leaves the threshold on at least one side within the grid
+  double best = 0.0;          // the spline's minimum
+  double low = 0.0, high = 0.0;            // the interval (an open side: the grid's end)
+  bool low_open = false, high_open = false;  // chi^2 stays within the threshold to that end
+  double chi2_min = 0.0, threshold = 0.0;    // threshold = chi2_min + 3.84 s^2
+  double reduced_chi2 = 0.0;                 // chi2_min / (n - 1)
+  std::size_t degrees_of_freedom = 0;        // n - 1
+  std::string finding;                       // one sentence: the value, a bound, or "cannot tell"
+};
+
+// Needs at least 3 grid values, positive, strictly increasing, with finite chi^2 >= 0, and
+// measured_points >= 2. `name` is the parameter's name in the finding ("kappa").
+ProfileFit profile_fit(std::span<const double> parameter, std::span<const double> chi2,
+                       std::size_t measured_points, const std::string& name);
+
 }  // namespace scaleup::rsd
