@@ -152,6 +152,8 @@ void check_series(const Series& s, std::size_t index) {
     throw std::invalid_argument(name + ": band and x differ in length");
   if (s.point_labels.size() > s.x.size())
     throw std::invalid_argument(name + ": more point labels than points");
+  if (!s.y_error.empty() && s.y_error.size() != s.x.size())
+    throw std::invalid_argument(name + ": error bars and x differ in length");
 }
 
 std::string svg_open(const std::string& title) {

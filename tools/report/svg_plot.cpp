@@ -187,6 +187,21 @@ class Drawing {
     return out;
   }
 
+  std::string error_bars(const Series& s, std::size_t i) const {
+    std::string out;
+    const double lo = std::min(ay_.lo, ay_.hi), hi = std::max(ay_.lo, ay_.hi);
+    for (std::size_t k = 0; k < s.y_error.size() && k < s.x.size(); ++k) {
+      const double x = s.x[k], y = s.y[k], e = s.y_error[k];
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(e) || (plot_.log_x && x <= 0))
+        continue;
+      const double px_x = f_.x(ax_, x);
+      out += line("errorbar", px_x, f_.y(ay_, std::clamp(y - e, lo, hi)), px_x,
+                  f_.y(ay_, std::clamp(y + e, lo, hi)),
+                  "stroke=\"" + colour(i) + "\" stroke-width=\"1.5\"");
+    }
+    return out;
+  }
+
   std::string curves() {
     std::string paths, markers, labels;
     for (std::size_t i = 0; i < plot_.series.size(); ++i) {
@@ -205,6 +220,7 @@ class Drawing {
                        "\" r=\"3\" fill=\"" + colour(i) + "\"/>\n";
         }
       labels += point_labels(s);
+      markers += error_bars(s, i);
       // One path per series even when it has no drawable point (an empty d draws nothing).
       paths += "<path class=\"curve\" d=\"" + d + "\" fill=\"none\" stroke=\"" + colour(i) +
                "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"" +

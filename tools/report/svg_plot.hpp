@@ -7,7 +7,8 @@
 // - each series is exactly ONE <path class="curve"> (gaps at non-finite points are breaks inside
 //   that path), and no other element of the file is a <path>, so curves can be counted as paths;
 // - a scatter series (line = false) still has its one path, with an empty d;
-// - bands are <polygon class="band">, markers <circle class="marker">, point labels
+// - bands are <polygon class="band">, markers <circle class="marker">, error bars
+//   <line class="errorbar"> (clipped to the y axis), point labels
 //   <text class="point-label">, grid and axes <line> and <rect>; the reference lines are
 //   <line class="hline"> / <line class="vline">;
 // - tick labels are <text class="tick x"> / <text class="tick y"> with data-value="the number";
@@ -29,6 +30,7 @@ struct Series {
   bool markers = false;
   bool line = true;                       // false: a scatter (markers, and its path left empty)
   std::vector<std::string> point_labels;  // text beside point k; empty or missing: none
+  std::vector<double> y_error;            // error bar half-height at point k; empty: none
 };
 
 // A labelled reference line across the plot, e.g. the RSD = 0.1 criterion of Section 4.1.
