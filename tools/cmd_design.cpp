@@ -1,5 +1,6 @@
 // `scaleup design LAB.json (--scale N | --diameter D [--length L]) [limits] [--json]`:
 // the plant settings that keep the lab drum's five dimensionless groups (issue #2).
+#include "calibration_file.hpp"
 #include "commands.hpp"
 #include "design_text.hpp"
 #include "option_checks.hpp"
@@ -17,7 +18,7 @@ constexpr Limits flow_rate_limits{0, 1e6 * L_per_h_to_m3_per_s, true, false, "L/
                                   L_per_h_to_m3_per_s};
 
 struct DesignOptions {
-  std::string lab_file;
+  std::string lab_file, calibration;
   PlantRequest request;  // every quantity checked and in SI while the command line is parsed
   bool json = false;
 };
@@ -28,8 +29,18 @@ void run_design(const DesignOptions& o) {
   const Design design = design_plant(lab, o.request);
   // The whole document is built, and checked for non-finite numbers by to_json, before
   // anything is printed: an error leaves stdout empty, and the table shows what the JSON shows.
-  const nlohmann::json document = to_json(design);
-  const std::string out = o.json ? document.dump(2) + "\n" : design_text(design, o.lab_file);
+  nlohmann::json document = to_json(design);
+  // The design itself needs no kappa; the report records which transfer law its verify will use.
+  if (!o.calibration.empty()) document["calibration"] = read_calibration(o.calibration).record;
+  std::string out = o.json ? document.dump(2) + "\n" : design_text(design, o.lab_file);
+  if (!o.json && document.contains("calibration")) {
+    char kappa[32];
+    std::snprintf(kappa, sizeof kappa, "%.3g",
+                  document["calibration"]["transfer_coefficient"].get<double>());
+    out += std::string("\nTransfer law for verify: kappa = ") + kappa + " (" +
+           document["calibration"]["transfer"].get<std::string>() + ") from " + o.calibration +
+           "\n";
+  }
   std::fputs(out.c_str(), stdout);
 }
 
@@ -76,6 +87,9 @@ void add_design_command(CLI::App& app) {
                L_per_h_to_m3_per_s, flow_rate_limits,
                "lowest flow rate the pump gives, in L/h (or with a unit)")
       ->type_name("L/h");
+  cmd->add_option("--calibration", options->calibration,
+                  "a calibration.json of scaleup calibrate, recorded in the --json report")
+      ->type_name("FILE");
   cmd->add_flag("--json", options->json,
                 "print one JSON document (SI units in the key names) instead of the table");
   cmd->callback([options] { run_design(*options); });

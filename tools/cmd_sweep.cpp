@@ -137,7 +137,7 @@ json froude_fit(const std::vector<double>& fr, const std::vector<double>& at_end
       plot.vlines.push_back({fit.optimum->froude, "optimal Fr (this fit)", ""});
     }
     report::Series curve{"2nd-order fit in log10(Fr)", {}, {}, std::nullopt, std::nullopt, "",
-                         true, false, true, {}};
+                         true, false, true, {}, {}};
     const double lo = std::log10(*std::min_element(fr.begin(), fr.end()));
     const double hi = std::log10(*std::max_element(fr.begin(), fr.end()));
     for (int k = 0; k <= 50; ++k) {
@@ -193,7 +193,7 @@ void run_froude(const SweepOptions& o) {
   plot.y_label = "RSD at end of spray (-)";
   plot.log_x = true;
   plot.series.push_back({"simulated (every run)", fr, at_end, std::nullopt, std::nullopt, "",
-                         false, true, false, {}});
+                         false, true, false, {}, {}});
   sweep["fit"] = froude_fit(fr, at_end, plot);
   plot.hlines.push_back({0.1, "RSD = 0.1 (Sec. 4.1)", ""});
   require_finite(sweep, "sweep.json");
@@ -253,7 +253,7 @@ void run_size(const SweepOptions& o) {
     std::snprintf(label, sizeof label, "D/d = %g, D = %.3g m", first->label["diameter_ratio"].get<double>(),
                   first->built.scene.drum_diameter_m);
     report::Series series{label, band.revolutions, band.mean, std::nullopt, std::nullopt, "",
-                          first->label["scale"].get<double>() != 1.0, false, true, {}};
+                          first->label["scale"].get<double>() != 1.0, false, true, {}, {}};
     if (band.replicates > 1) series.y_low = band.min, series.y_high = band.max;
     plot.series.push_back(series);
     const json end = mean_and_spread(at_end), threshold = mean_and_spread(to_threshold);

@@ -1,5 +1,6 @@
 // `scaleup verify (LAB.json (--scale N | --diameter D [--length L]) | PROPOSAL.json) --out DIR`:
 // the design's two scales simulated by DEM, and whether their RSD curves collapse (Secs. 4.3, 5.1).
+#include "calibration_file.hpp"
 #include "commands.hpp"
 #include "fidelity_options.hpp"
 #include "option_checks.hpp"
@@ -29,6 +30,7 @@ using nlohmann::json;
 
 struct VerifyOptions {
   std::string input_file, out_dir, resume_dir, tolerance = "2%", checkpoint_every = "5 min";
+  std::string calibration;  // a calibration.json whose kappa and transfer mode the runs take
   FidelityOptions fidelity;
   rsd::VerdictOptions verdict;
   std::optional<double> scale;
@@ -45,7 +47,7 @@ json options_json(const VerifyOptions& o) {
           {"scale", o.scale ? json(*o.scale) : json()}, {"diameter", o.diameter},
           {"length", o.length}, {"replicates", o.replicates},
           {"droplet_replicates", o.droplet_replicates}, {"seed", o.seed},
-          {"verdict", to_json(o.verdict)}};
+          {"verdict", to_json(o.verdict)}, {"calibration", o.calibration}};
 }
 
 // invocation.json is a file in the user's folder by the time it is read back: each field is
@@ -111,6 +113,8 @@ VerifyOptions options_from(const json& j, const VerifyOptions& given, const std:
   o.droplet_replicates = static_cast<int>(saved.integer("droplet_replicates", INT_MIN, INT_MAX));
   o.seed = static_cast<long>(saved.integer("seed", LONG_MIN, LONG_MAX));
   o.verdict = verdict_options_from(saved.at("verdict"), file);
+  // Absent in a folder written before --calibration existed: the lab case's own law.
+  o.calibration = j.contains("calibration") ? saved.text("calibration") : "";
   return o;
 }
 
@@ -205,7 +209,13 @@ void run_verify(VerifyOptions o) {
   checked_whole("--droplet-replicates", o.droplet_replicates, 1, max_replicates);
   checked_whole("--seed", o.seed, 0, max_seed);
   const json lib_input = dem::without_dem_block(input, dem_block);
-  const dem::ModelSettings dem_settings = dem::read_model_settings(dem_block);
+  dem::ModelSettings dem_settings = dem::read_model_settings(dem_block);
+  json calibration;  // null: the lab case's own transfer law
+  if (!o.calibration.empty()) {
+    const AppliedCalibration c = read_calibration(o.calibration);
+    apply_calibration(c, dem_settings);
+    calibration = c.record;
+  }
   const dem::Fidelity fidelity = fidelity_from(o.fidelity);
   const double checkpoint_s = option_value("--checkpoint-every", o.checkpoint_every,
                                            Dimension::time, 1.0, checkpoint_limits);
@@ -272,7 +282,8 @@ void run_verify(VerifyOptions o) {
                                        scales[1].built.scene.revolutions}},
                   {"time_step_s", {scales[0].built.description["time_step_s"],
                                    scales[1].built.description["time_step_s"]}},
-                  {"fidelity", to_json(fidelity)}};
+                  {"fidelity", to_json(fidelity)},
+                  {"calibration", calibration}};
   if (o.dry_run) {
     std::printf("%s\n", planned.dump(2).c_str());
     return;
@@ -312,6 +323,7 @@ void run_verify(VerifyOptions o) {
   report["broken_groups"] = sc.broken_groups;
   report["fidelity"] = to_json(fidelity);
   report["dem"] = to_json(dem_settings);
+  report["calibration"] = calibration;
   report["particle_size"] = {
       {"mode", scales[0].built.particle_size_mode},
       {"diameter_to_particle", {scales[0].built.description["diameter_to_particle"],
@@ -321,6 +333,7 @@ void run_verify(VerifyOptions o) {
   report["seeds"] = {{"base", o.seed}, {"rule", "replicate k runs seed base + k at every scale"}};
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report["timings"] = planned;
+  report["timings"].erase("calibration");  // the report has its own "calibration"
   report["timings"]["wall_time_s"] = wall;
   report["timings"]["resumed"] = resume;
   report["versions"] = {{"scaleup", SCALEUP_VERSION}};
@@ -372,6 +385,10 @@ void add_verify_command(CLI::App& app) {
                               "group tolerance of a proposal (default 2%)"),
               Dimension::dimensionless, tolerance_limits);
   add_verdict_options(cmd, o->verdict);
+  cmd->add_option("--calibration", o->calibration,
+                  "a calibration.json of scaleup calibrate: its kappa and transfer mode replace "
+                  "the lab case's")
+      ->type_name("FILE");
   whole_in(cmd->add_option("--cores", o->cores, "cores to use (default: all)"), 1, max_cores);
   quantity_in(cmd->add_option("--checkpoint-every", o->checkpoint_every,
                               "wall time (default \"5 min\")"),

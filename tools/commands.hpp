@@ -12,5 +12,6 @@ void add_export_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 
 }  // namespace scaleup::cli

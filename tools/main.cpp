@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   scaleup::cli::add_verify_command(app);
   scaleup::cli::add_sweep_command(app);
   scaleup::cli::add_bench_command(app);
+  scaleup::cli::add_calibrate_command(app);
   scaleup::cli::require_utf8(app);
   const CLI::App* reached = &app;
   try {
