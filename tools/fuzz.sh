@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-30}
-targets=(${FUZZ_TARGETS:-lab_case proposal scene quantity checkpoint_header})
+targets=(${FUZZ_TARGETS:-lab_case proposal scene quantity checkpoint_header measured_csv})
 cmake -S . -B build-fuzz -DSCALEUP_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build build-fuzz -j"$(nproc)"
 
