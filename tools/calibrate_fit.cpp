@@ -212,24 +212,29 @@ std::vector<Candidate> profile_candidates(const std::vector<Recording>& recs,
 std::vector<CurveAt> curves_at(const std::vector<Recording>& recs, const Measurements& m,
                                const FitSettings& s, const std::vector<double>& kappas,
                                const std::vector<double>& grid_s) {
+  // The grid is read as the measured times are, averaged over the same instants.
+  Measurements grid;
+  for (double t : grid_s) grid.points.push_back({t, 0.0, 0.0});
   std::vector<double> times = instants_around(m, s, recs.front());
-  const std::size_t measured_instants = times.size();
-  times.insert(times.end(), grid_s.begin(), grid_s.end());
+  const std::vector<double> grid_times = instants_around(grid, s, recs.front());
+  times.insert(times.end(), grid_times.begin(), grid_times.end());
   const Replayed r = replay_all(recs, kappas, s, times);
+  const std::size_t measured_instants = m.points.size() * static_cast<std::size_t>(s.instants);
   std::vector<CurveAt> out;
   for (std::size_t c = 0; c < kappas.size(); ++c) {
     CurveAt curve;
     curve.kappa = kappas[c];
     for (std::size_t k = 0; k < m.points.size(); ++k)
       curve.model.push_back(model_point(m, k, s, recs.size(), r.rsd[c]));
+    std::vector<std::vector<std::optional<double>>> on_grid;
+    for (const auto& run : r.rsd[c]) on_grid.emplace_back(run.begin() + measured_instants, run.end());
     for (std::size_t g = 0; g < grid_s.size(); ++g) {
-      double sum = 0;
-      int count = 0;
-      for (const auto& run : r.rsd[c])
-        if (const auto& v = run[measured_instants + g]) sum += *v, ++count;
-      if (count == 0) continue;  // before liquid reached the samples
-      curve.time_s.push_back(grid_s[g]);
-      curve.rsd.push_back(sum / count);
+      try {
+        curve.rsd.push_back(model_point(grid, g, s, recs.size(), on_grid).rsd);
+        curve.time_s.push_back(grid_s[g]);
+      } catch (const InputError&) {
+        // Before liquid reached the samples: no point of the curve there.
+      }
     }
     out.push_back(std::move(curve));
   }

@@ -18,9 +18,8 @@ struct FitSettings {
   std::vector<double> kappas;              // ascending, > 0
   std::vector<std::uint64_t> droplet_seeds;  // the same for every kappa: their noise cancels
   // The sampler is read at `instants` rotation times spaced `instant_spacing_rev` apart around
-  // each measured time: the RSD of five samples is noisy, and the lab's changes little in a
-  // revolution (Table 2's spray lasts 343).
-  int instants = 5;
+  // each measured time; one, as the lab reads it, by default (README, calibrate).
+  int instants = 1;
   double instant_spacing_rev = 0.2;
   int cores = 1;
   // The errors of one run's curve are correlated between times (a filling that mixes fast lies

@@ -77,13 +77,25 @@ json calibration_json(const CalibrationResult& r, const Measurements& m, const F
   j["applies"] = p.identifiable ? json{{"transfer_coefficient", p.best},
                                        {"transfer", context.at("transfer")}}
                                 : json();
+  j["warnings"] = json::array();
+  if (p.reduced_chi2 > 2.0) {
+    char w[400];
+    std::snprintf(w, sizeof w,
+                  "the simulated curve misses the data by more than their errors allow (reduced "
+                  "chi^2 %.3g > 2): the measured drum's flow differs from the recorded ones by more "
+                  "than the fillings' spread shows, and the interval is then too narrow (README, "
+                  "calibrate)", p.reduced_chi2);
+    j["warnings"].push_back(w);
+  }
   j["fit"] = {{"chi2_min", p.chi2_min},
               {"degrees_of_freedom", p.degrees_of_freedom},
               {"reduced_chi2", p.reduced_chi2},
               {"threshold", p.threshold},
-              {"method", "weighted least squares of the RSD at the measured times; 95 % profile-"
-                         "likelihood interval (chi^2 <= min + 3.84 s^2, s^2 = max(1, reduced "
-                         "chi^2)) on a Steffen spline of chi^2 in log10 kappa"}};
+              {"method", "generalised least squares of the RSD at the measured times, errors "
+                         "correlated between times as the fillings' curves are (shrunk); 95 % "
+                         "profile-likelihood interval on a Steffen spline of chi^2 in log10 kappa: "
+                         "chi^2 <= min + 3.84, or min + F(1, n - 1; 0.95) s^2 when the reduced "
+                         "chi^2 s^2 exceeds 1"}};
   json profile = json::array();
   for (const Candidate& c : r.candidates)
     profile.push_back({{"kappa", c.kappa}, {"chi2", c.chi2}, {"wall_time_s", c.wall_s},
@@ -125,6 +137,7 @@ std::string calibration_text(const json& c) {
                     c["measured"]["file"].get<std::string>() + "\n\n  " +
                     c["finding"].get<std::string>() + " (transfer " +
                     c["transfer"].get<std::string>() + ")\n";
+  for (const json& w : c["warnings"]) out += "  warning: " + w.get<std::string>() + "\n";
   std::snprintf(line, sizeof line,
                 "  fit: chi^2 %.3g for %d degrees of freedom (reduced %.3g)\n\n"
                 "  %10s  %10s\n", c["fit"]["chi2_min"].get<double>(),
@@ -159,11 +172,17 @@ namespace {
 
 report::Plot calibration_plot(const CalibrationResult& r, const Measurements& m) {
   report::Plot plot;
-  plot.title = "Calibration of kappa: " + r.profile.finding;
+  char title[160];
+  if (r.profile.identifiable && !r.profile.low_open && !r.profile.high_open)
+    std::snprintf(title, sizeof title, "kappa = %.3g (95 %%: %.3g to %.3g)", r.profile.best,
+                  r.profile.low, r.profile.high);
+  else
+    std::snprintf(title, sizeof title, "kappa: %s", r.profile.finding.substr(0, 90).c_str());
+  plot.title = title;
   plot.x_label = "Time since the spray started (min)";
   plot.y_label = "RSD of the samples' water content (-)";
   report::Series measured;
-  measured.label = "measured (one standard uncertainty)";
+  measured.label = "measured, 1 sigma";
   measured.line = false;
   measured.markers = true;
   measured.colour = "#222222";
@@ -177,8 +196,7 @@ report::Plot calibration_plot(const CalibrationResult& r, const Measurements& m)
   const CurveAt& best = r.curves.at(0);
   report::Series fitted;
   char label[96];
-  std::snprintf(label, sizeof label, "simulated, kappa = %.3g (band: the 95 %% interval's ends)",
-                best.kappa);
+  std::snprintf(label, sizeof label, "simulated at %.3g (band: 95 %%)", best.kappa);
   fitted.label = label;
   fitted.colour = "#1f77b4";
   std::vector<double> low, high;

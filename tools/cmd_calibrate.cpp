@@ -35,7 +35,10 @@ struct CalibrateOptions {
   // missed the true kappa of synthetic data (README, calibrate).
   // One droplet seed per filling: the fillings give the spread (README, verify), and each seed
   // more costs as much as a filling more.
-  int kappa_points = 11, refine_rounds = 4, fillings = 4, droplet_seeds = 1, instants = 5;
+  // One instant per measured time: averaging five, 0.2 revolution apart, gave intervals that held
+  // the true kappa of synthetic data on the fit's own flows 6 times in 12, one gave 12 in 12
+  // (README, calibrate).
+  int kappa_points = 11, refine_rounds = 4, fillings = 4, droplet_seeds = 1, instants = 1;
   int experiments = 3, cores = 0;
   long seed = 1;
   std::optional<double> synthesize;
@@ -265,7 +268,7 @@ void add_calibrate_command(CLI::App& app) {
   whole_in(cmd->add_option("--droplet-seeds", o->droplet_seeds,
                            "replays per kappa and filling, each with its own droplets (default 1)"), 1, 100);
   whole_in(cmd->add_option("--instants", o->instants,
-                           "sampler readings 0.2 rev apart around each measured time (default 5)"),
+                           "sampler readings 0.2 rev apart around each measured time (default 1)"),
            1, 50);
   number_in(cmd->add_option("--shrinkage", o->shrinkage,
                             "weight of no correlation in the fillings' correlation between times "
