@@ -94,13 +94,17 @@ TEST_CASE("Profile fit: minimum and 95 % interval of a parabola in log10 p", "[r
   CHECK_THAT(f.finding, Contains("kappa = 0.01") && Contains("95 % interval"));
 }
 
-TEST_CASE("Profile fit: a poor fit widens the interval by its Birge ratio", "[rsd][calibration]") {
+TEST_CASE("Profile fit: a poor fit widens the interval by its Birge ratio and F quantile", "[rsd][calibration]") {
   const std::vector<double> p = log_grid(1e-3, 0.3, 41);
-  // chi^2_min 44 for 11 degrees of freedom: s^2 = 4, the threshold 4 x 3.841 above the minimum,
-  // so the half-width doubles.
+  // chi^2_min 44 for 11 degrees of freedom: s^2 = 4, and the threshold 4 F(1, 11; 0.95) above the
+  // minimum, F = 4.844 (tables of the F distribution): half-width 0.1 sqrt(4 x 4.844).
   const ProfileFit f = profile_fit(p, parabola(p, 0.01, 0.1, 44.0), 12, "kappa");
   CHECK(f.reduced_chi2 == Approx(4.0).epsilon(0.01));
-  CHECK(std::log10(f.high) - std::log10(f.best) == Approx(2 * 0.1 * std::sqrt(3.841)).epsilon(0.03));
+  CHECK(f.threshold - f.chi2_min == Approx(4 * 4.844).epsilon(0.01));
+  CHECK(std::log10(f.high) - std::log10(f.best) == Approx(0.1 * std::sqrt(4 * 4.844)).epsilon(0.03));
+  // Four points, three degrees of freedom: F(1, 3; 0.95) = 10.13.
+  const ProfileFit few = profile_fit(p, parabola(p, 0.01, 0.1, 12.0), 4, "kappa");
+  CHECK(few.threshold - few.chi2_min == Approx(4 * 10.13).epsilon(0.01));
 }
 
 TEST_CASE("Profile fit: a flat profile cannot tell, a one-sided one gives a bound",

@@ -5,6 +5,7 @@
 #include "checks.hpp"
 
 #include <gsl/gsl_blas.h>
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
 #include <gsl/gsl_linalg.h>
@@ -190,7 +191,12 @@ ProfileFit profile_fit(std::span<const double> parameter, std::span<const double
     }
   }
   f.reduced_chi2 = f.chi2_min / static_cast<double>(f.degrees_of_freedom);
-  f.threshold = f.chi2_min + 3.841 * std::max(1.0, f.reduced_chi2);  // chi^2_1 at 95 %
+  // chi^2_1 at 95 % when the errors are as stated; when the fit says they are larger, their scale
+  // is estimated from n - 1 residuals and the quantile is F(1, n - 1)'s, which is wider with few.
+  f.threshold = f.reduced_chi2 > 1.0
+                    ? f.chi2_min + gsl_cdf_fdist_Pinv(0.95, 1.0, static_cast<double>(f.degrees_of_freedom)) *
+                                       f.reduced_chi2
+                    : f.chi2_min + 3.841;
   // Walk out from the minimum to where the spline crosses the threshold, linear between points.
   const auto crossing = [&](std::size_t inside, std::size_t outside) {
     const double t = (f.threshold - fy[inside]) / (fy[outside] - fy[inside]);

@@ -309,15 +309,16 @@ std::vector<double> shrunk_correlation(const std::vector<std::vector<double>>& r
 
 // chi^2 of one parameter p profiled on a grid, and what the data say about p. The grid's chi^2 is
 // joined by a Steffen spline in log10 p (monotone between nodes, so it shows no minimum the nodes
-// do not), and the interval is where chi^2 <= chi^2_min + 3.84 s^2: the 95 % profile-likelihood
-// interval of one parameter (Wilks), with s^2 = max(1, chi^2_min / (n - 1)) widening it when the
-// model misses the data by more than their errors (Birge ratio; n measured points).
+// do not), and the interval is where chi^2 <= chi^2_min + 3.84: the 95 % profile-likelihood
+// interval of one parameter (Wilks). When the model misses the data by more than their errors,
+// s^2 = chi^2_min / (n - 1) > 1 (Birge ratio; n measured points), the threshold is
+// chi^2_min + F(1, n - 1; 0.95) s^2, the errors' scale being estimated from the residuals.
 struct ProfileFit {
   bool identifiable = false;  // chi^2 leaves the threshold on at least one side within the grid
   double best = 0.0;          // the spline's minimum
   double low = 0.0, high = 0.0;            // the interval (an open side: the grid's end)
   bool low_open = false, high_open = false;  // chi^2 stays within the threshold to that end
-  double chi2_min = 0.0, threshold = 0.0;    // threshold = chi2_min + 3.84 s^2
+  double chi2_min = 0.0, threshold = 0.0;    // chi^2 at the interval's ends
   double reduced_chi2 = 0.0;                 // chi2_min / (n - 1)
   std::size_t degrees_of_freedom = 0;        // n - 1
   std::string finding;                       // one sentence: the value, a bound, or "cannot tell"
