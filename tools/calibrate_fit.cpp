@@ -145,6 +145,7 @@ std::vector<std::vector<double>> filling_curves(
 struct Replayed {
   std::vector<std::vector<std::vector<std::optional<double>>>> rsd;
   std::vector<double> wall_s;  // per kappa, summed over its runs
+  std::vector<bool> diverged;  // per kappa: a replay's transfer grew without bound
 };
 
 Replayed replay_all(const std::vector<Recording>& recs, const std::vector<double>& kappas,
@@ -152,14 +153,21 @@ Replayed replay_all(const std::vector<Recording>& recs, const std::vector<double
   const std::size_t seeds = s.droplet_seeds.size(), runs = recs.size() * seeds;
   std::vector<std::vector<std::optional<double>>> flat(kappas.size() * runs);
   std::vector<double> wall(flat.size(), 0.0);
+  std::vector<char> diverged(flat.size(), 0);
   run_on_cores(flat.size(), s.cores, [&](std::size_t job) {
     const auto start = std::chrono::steady_clock::now();
     const std::size_t run = job % runs;
-    flat[job] = replay_rsd(recs[run / seeds], kappas[job / runs], s.droplet_seeds[run % seeds], times);
+    try {
+      flat[job] = replay_rsd(recs[run / seeds], kappas[job / runs], s.droplet_seeds[run % seeds], times);
+    } catch (const dem::GuardTripped&) {
+      diverged[job] = 1;
+    }
     wall[job] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
   Replayed out;
   for (std::size_t c = 0; c < kappas.size(); ++c) {
+    out.diverged.push_back(std::any_of(diverged.begin() + c * runs, diverged.begin() + (c + 1) * runs,
+                                       [](char d) { return d != 0; }));
     out.rsd.emplace_back(flat.begin() + c * runs, flat.begin() + (c + 1) * runs);
     out.wall_s.push_back(std::accumulate(wall.begin() + c * runs, wall.begin() + (c + 1) * runs, 0.0));
   }
@@ -175,6 +183,11 @@ std::vector<Candidate> evaluate_candidates(const std::vector<Recording>& recs,
   for (std::size_t c = 0; c < s.kappas.size(); ++c) {
     Candidate cand;
     cand.kappa = s.kappas[c];
+    if (r.diverged[c]) {
+      cand.diverged = true;
+      out.push_back(std::move(cand));
+      continue;
+    }
     for (std::size_t k = 0; k < m.points.size(); ++k)
       cand.model.push_back(model_point(m, k, s, recs.size(), r.rsd[c]));
     std::vector<double> correlation;
@@ -195,7 +208,7 @@ std::vector<Candidate> profile_candidates(const std::vector<Recording>& recs,
   std::vector<Candidate> all = evaluate_candidates(recs, m, s);
   for (int round = 0; round < rounds; ++round) {
     const auto best = std::min_element(all.begin(), all.end(), [](const auto& a, const auto& b) {
-      return a.chi2 < b.chi2;
+      return !a.diverged && (b.diverged || a.chi2 < b.chi2);
     });
     const std::size_t i = static_cast<std::size_t>(best - all.begin());
     FitSettings more = s;

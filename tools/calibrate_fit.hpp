@@ -36,6 +36,7 @@ struct Candidate {
   std::vector<rsd::RsdPoint> model;  // at the measured times
   double chi2 = 0;
   double wall_s = 0;                 // its replays, summed over seeds
+  bool diverged = false;             // the transfer grew without bound: no model, no chi^2
 };
 
 struct CurveAt {

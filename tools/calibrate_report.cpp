@@ -98,7 +98,8 @@ json calibration_json(const CalibrationResult& r, const Measurements& m, const F
                          "chi^2 s^2 exceeds 1"}};
   json profile = json::array();
   for (const Candidate& c : r.candidates)
-    profile.push_back({{"kappa", c.kappa}, {"chi2", c.chi2}, {"wall_time_s", c.wall_s},
+    profile.push_back({{"kappa", c.kappa}, {"chi2", c.diverged ? json() : json(c.chi2)},
+                       {"diverged", c.diverged}, {"wall_time_s", c.wall_s},
                        {"model", points_json(c.model)}});
   j["profile"] = profile;
   j["measured"] = measured_json(m, context);
@@ -138,6 +139,14 @@ std::string calibration_text(const json& c) {
                     c["finding"].get<std::string>() + " (transfer " +
                     c["transfer"].get<std::string>() + ")\n";
   for (const json& w : c["warnings"]) out += "  warning: " + w.get<std::string>() + "\n";
+  if (c.contains("transfer_modes") && c["transfer_modes"].size() > 1)
+    for (const json& m : c["transfer_modes"]) {
+      char mode[400];
+      std::snprintf(mode, sizeof mode, "  %s %s: %s (chi^2 min %.3g)\n",
+                    m["chosen"].get<bool>() ? "kept   " : "not kept", m["transfer"].get<std::string>().c_str(),
+                    m["finding"].get<std::string>().c_str(), m["chi2_min"].get<double>());
+      out += mode;
+    }
   std::snprintf(line, sizeof line,
                 "  fit: chi^2 %.3g for %d degrees of freedom (reduced %.3g)\n\n"
                 "  %10s  %10s\n", c["fit"]["chi2_min"].get<double>(),
@@ -145,8 +154,11 @@ std::string calibration_text(const json& c) {
                 "kappa", "chi^2");
   out += line;
   for (const json& p : c["profile"]) {
-    std::snprintf(line, sizeof line, "  %10.4g  %10.4g\n", p["kappa"].get<double>(),
-                  p["chi2"].get<double>());
+    if (p["diverged"].get<bool>())
+      std::snprintf(line, sizeof line, "  %10.4g  %10s\n", p["kappa"].get<double>(), "diverges");
+    else
+      std::snprintf(line, sizeof line, "  %10.4g  %10.4g\n", p["kappa"].get<double>(),
+                    p["chi2"].get<double>());
     out += line;
   }
   out += "\n  residuals at the best kappa (time, measured, simulated, (measured - simulated) / sigma):\n";
@@ -230,7 +242,10 @@ void write_calibration_outputs(const std::string& dir, const json& c, const Cali
   std::string csv = "kappa,chi2,wall_time_s\n";
   char line[96];
   for (const Candidate& cand : r.candidates) {
-    std::snprintf(line, sizeof line, "%.9g,%.9g,%.4g\n", cand.kappa, cand.chi2, cand.wall_s);
+    if (cand.diverged)  // no chi^2: the transfer grew without bound at this kappa
+      std::snprintf(line, sizeof line, "%.9g,,%.4g\n", cand.kappa, cand.wall_s);
+    else
+      std::snprintf(line, sizeof line, "%.9g,%.9g,%.4g\n", cand.kappa, cand.chi2, cand.wall_s);
     csv += line;
   }
   write_file_atomically(dir + "/calibration.csv", csv);

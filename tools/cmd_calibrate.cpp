@@ -89,9 +89,12 @@ Setup set_up(const CalibrateOptions& o) {
   s.settings = dem::read_model_settings(dem_block);
   if (o.transfer == "per_contact") s.settings.transfer = dem::LiquidModel::Transfer::per_contact;
   else if (o.transfer == "per_step") s.settings.transfer = dem::LiquidModel::Transfer::per_step;
-  else if (!o.transfer.empty())
+  else if (o.transfer == "both" && o.synthesize)
+    throw InputError("--transfer = \"both\": synthetic data come from one law; give per_contact "
+                     "or per_step with --synthesize");
+  else if (!o.transfer.empty() && o.transfer != "both")
     throw InputError("--transfer = " + show_value(json(o.transfer)) +
-                     ": expected per_contact or per_step");
+                     ": expected per_contact, per_step or both");
   s.fidelity = fidelity_from(o.fidelity);
   if (!s.fidelity.replay_revolutions)
     throw InputError("--replay = off: calibrate replays the liquid over one recorded flow for "
@@ -192,6 +195,47 @@ void run_synthesize(const CalibrateOptions& o, const Setup& s, const std::string
   std::printf("%s\n", path.c_str());
 }
 
+struct ModeFit {
+  std::string mode;
+  std::vector<Recording> recs;
+  FitSettings fit;
+  CalibrationResult result;
+};
+
+// The recordings of one transfer mode and the fit over them.
+ModeFit fit_mode(const CalibrateOptions& o, Setup s, const Measurements& measured,
+                 dem::LiquidModel::Transfer transfer) {
+  ModeFit m;
+  s.settings.transfer = transfer;
+  m.mode = dem::transfer_name(transfer);
+  m.recs = record_fillings(o, s, static_cast<std::uint64_t>(o.seed), o.fillings, "recording_" + m.mode);
+  m.fit.kappas = kappa_grid(o);
+  for (int d = 0; d < o.droplet_seeds; ++d) m.fit.droplet_seeds.push_back(fit_seed(o.seed, d));
+  m.fit.instants = o.instants;
+  m.fit.correlation_shrinkage = o.shrinkage;
+  m.fit.cores = cores_of(o);
+  const auto fit_start = std::chrono::steady_clock::now();
+  CalibrationResult& result = m.result;
+  result.candidates = profile_candidates(m.recs, measured, m.fit, o.refine_rounds);
+  std::vector<double> kappas, chi2;
+  for (const Candidate& c : result.candidates)
+    if (!c.diverged) kappas.push_back(c.kappa), chi2.push_back(c.chi2);
+  if (kappas.size() < 3)
+    throw InputError("--kappa-max = " + show_value(json(o.kappa_max)) + ": the transfer diverges "
+                     "at all but " + std::to_string(kappas.size()) + " of the kappas tried (" +
+                     m.mode + "); give a smaller range");
+  result.profile = rsd::profile_fit(kappas, chi2, measured.points.size(), "kappa");
+  std::vector<double> grid;
+  for (int g = 1; g <= 60; ++g) grid.push_back(s.run_after_spray_s * g / 60.0);
+  const rsd::ProfileFit& p = result.profile;
+  result.curves = curves_at(m.recs, measured, m.fit, {p.best, p.low, p.high}, grid);
+  result.fit_wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - fit_start).count();
+  result.evaluations =
+      static_cast<int>((kappas.size() + 3) * m.recs.size() * m.fit.droplet_seeds.size());
+  return m;
+}
+
 void run_calibrate(const CalibrateOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const Setup s = set_up(o);
@@ -201,38 +245,35 @@ void run_calibrate(const CalibrateOptions& o) {
     check_times(measured, s, input_excerpt(o.measured_file, 200));
   }
   make_directory(o.out_dir);
-  const std::string mode = dem::transfer_name(s.settings.transfer);
   std::fprintf(stderr, "scaleup calibrate: the lab slice (%ld particles) is recorded with %d "
                "filling(s), then replayed for each kappa\n", s.lab.scene.particle_count.value_or(0),
                o.synthesize ? o.experiments : o.fillings);
-  if (o.synthesize) return run_synthesize(o, s, mode);
-  const std::vector<Recording> recs =
-      record_fillings(o, s, static_cast<std::uint64_t>(o.seed), o.fillings, "recording_" + mode);
-  FitSettings fit;
-  fit.kappas = kappa_grid(o);
-  for (int d = 0; d < o.droplet_seeds; ++d) fit.droplet_seeds.push_back(fit_seed(o.seed, d));
-  fit.instants = o.instants;
-  fit.correlation_shrinkage = o.shrinkage;
-  fit.cores = cores_of(o);
-  const auto fit_start = std::chrono::steady_clock::now();
-  CalibrationResult result;
-  result.candidates = profile_candidates(recs, measured, fit, o.refine_rounds);
-  std::vector<double> kappas, chi2;
-  for (const Candidate& c : result.candidates) kappas.push_back(c.kappa), chi2.push_back(c.chi2);
-  result.profile = rsd::profile_fit(kappas, chi2, measured.points.size(), "kappa");
-  std::vector<double> grid;
-  for (int g = 1; g <= 60; ++g) grid.push_back(s.run_after_spray_s * g / 60.0);
-  const rsd::ProfileFit& p = result.profile;
-  result.curves = curves_at(recs, measured, fit, {p.best, p.low, p.high}, grid);
-  const auto now = std::chrono::steady_clock::now();
-  result.fit_wall_s = std::chrono::duration<double>(now - fit_start).count();
-  result.wall_s = std::chrono::duration<double>(now - start).count();
-  result.evaluations = static_cast<int>((kappas.size() + 3) * recs.size() * fit.droplet_seeds.size());
-  const json report = calibration_json(result, measured, fit, recs, {
+  if (o.synthesize) return run_synthesize(o, s, dem::transfer_name(s.settings.transfer));
+  // With --transfer both, each law is fitted over recordings of its own (per_step's replay
+  // needs the contacts' ends), and the one whose best fit misses the data least is kept.
+  std::vector<ModeFit> fits;
+  if (o.transfer == "both") {
+    for (auto t : {dem::LiquidModel::Transfer::per_contact, dem::LiquidModel::Transfer::per_step})
+      fits.push_back(fit_mode(o, s, measured, t));
+  } else {
+    fits.push_back(fit_mode(o, s, measured, s.settings.transfer));
+  }
+  std::size_t chosen = 0;
+  for (std::size_t i = 1; i < fits.size(); ++i)
+    if (fits[i].result.profile.chi2_min < fits[chosen].result.profile.chi2_min) chosen = i;
+  ModeFit& m = fits[chosen];
+  m.result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  json report = calibration_json(m.result, measured, m.fit, m.recs, {
       {"lab_case_file", o.input_file}, {"lab_case", s.input}, {"measured_file", o.measured_file},
-      {"transfer", mode}, {"fidelity", to_json(s.fidelity)}, {"scene", s.lab.description},
+      {"transfer", m.mode}, {"fidelity", to_json(s.fidelity)}, {"scene", s.lab.description},
       {"seed", o.seed}, {"version", SCALEUP_VERSION}});
-  write_calibration_outputs(o.out_dir, report, result, measured);
+  json modes = json::array();
+  for (const ModeFit& f : fits)
+    modes.push_back({{"transfer", f.mode}, {"finding", f.result.profile.finding},
+                     {"chi2_min", f.result.profile.chi2_min},
+                     {"reduced_chi2", f.result.profile.reduced_chi2}, {"chosen", &f == &m}});
+  report["transfer_modes"] = modes;
+  write_calibration_outputs(o.out_dir, report, m.result, measured);
   std::fputs((o.json_out ? report.dump(2) + "\n" : calibration_text(report)).c_str(), stdout);
 }
 
@@ -275,7 +316,8 @@ void add_calibrate_command(CLI::App& app) {
                             "(default 0.25; 1: times independent)"),
             Limits{0, 1, true, false});
   cmd->add_option("--transfer", o->transfer,
-                  "per_contact or per_step (default: the lab case's dem block, else per_contact)");
+                  "per_contact, per_step or both (each fitted, the better kept; default: the "
+                  "lab case's dem block, else per_contact)");
   whole_in(cmd->add_option("--seed", o->seed, "filling and droplet seed base (default 1)"), 0,
            max_seed);
   whole_in(cmd->add_option("--cores", o->cores, "cores to use (default: all)"), 1, max_cores);

@@ -98,6 +98,7 @@ const std::vector<Case>& calibrate_cases() {
       option({"--shrinkage", "0"}, "--shrinkage"),
       option({"--replay", "off"}, "--replay"),
       option({"--transfer", "sometimes"}, "--transfer"),
+      option({"--synthesize", "0.01", "--transfer", "both"}, "--transfer"),
       option({"--synthesize", "-0.01"}, "--synthesize"),
       option({"--synthesize", "0.01", "--noise", "2"}, "--noise"),
       option({"--synthesize", "0.01", "--sample-every", "5"}, "--sample-every"),

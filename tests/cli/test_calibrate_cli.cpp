@@ -28,6 +28,11 @@ using Catch::Matchers::Contains;
 const std::string lab = std::string(SCALEUP_DATA_DIR) + "/tiny_calibrate_lab.json";
 const std::vector<std::string> tiny = {"--diameter-ratio", "16", "--settle", "0.3 s",
                                        "--slice-width-factor", "3"};
+// Two fillings and a coarser profile keep the sanitized run near a minute (replays are 90 % of
+// the test's time there); with the data on the fit's flows, two fillings suffice.
+// `grid` unless a check gives its own.
+const std::vector<std::string> lean = {"--fillings", "3"};
+const std::vector<std::string> grid = {"--kappa-points", "7", "--refine", "3"};
 const std::vector<double> truths = {0.004, 0.02};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -47,24 +52,26 @@ std::string name_of(double kappa) {
 }
 
 json calibrate(const Fixture& f, const fs::path& measured, const std::vector<std::string>& more = {}) {
-  const Run r = run_scaleup(with(with({"calibrate", lab, "--measured", measured.string(), "--out",
-                                       f.dir.string(), "--json"},
-                                      tiny),
-                                 more));
+  const Run r = run_scaleup(with(with(with({"calibrate", lab, "--measured", measured.string(),
+                                            "--out", f.dir.string(), "--json"},
+                                           tiny),
+                                      lean),
+                                 more.empty() ? grid : more));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   return json::parse(r.out);
 }
 
-// Synthetic samples at each true kappa (three experiments on three of the fit's fillings, each
-// with droplets of its own), then the fit of each. The four fillings are recorded once.
+// Synthetic samples at each true kappa (two experiments on the fit's two fillings, each with
+// droplets of its own), then the fit of each. The two fillings are recorded once.
 const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture x;
     x.dir = fresh("calibrate_cli", "synthetic");
     for (double kappa : truths) {
       const Run r = run_scaleup(with({"calibrate", lab, "--out", x.dir.string(), "--synthesize",
-                                      name_of(kappa), "--sample-every", "1 rev", "--flows", "fit"},
+                                      name_of(kappa), "--sample-every", "1 rev", "--flows", "fit",
+                                      "--experiments", "3"},
                                      tiny));
       INFO(r.err);
       REQUIRE(r.exit_code == 0);
@@ -120,15 +127,16 @@ TEST_CASE("calibrate: synthetic data recovered, noise, a flat case, verify and d
     const json& c = f.fit.at(0.02);
     CHECK(c["timings"]["recordings_reused"] == true);
     CHECK(c["timings"]["recording_s"].get<double>() == 0.0);
-    CHECK(c["recordings"].size() == 4);
+    CHECK(c["recordings"].size() == 3);
     CHECK(c["timings"]["evaluations"].get<int>() ==
-          static_cast<int>((c["profile"].size() + 3) * 4));
+          static_cast<int>((c["profile"].size() + 3) * 3));
   }
 
   SECTION("more noise widens the interval") {
     const json& base = f.fit.at(0.02);
-    const json precise = calibrate(f, rsd_table(f, base, 1.0, "rsd_1x.csv"));
-    const json noisy = calibrate(f, rsd_table(f, base, 3.0, "rsd_3x.csv"));
+    const std::vector<std::string> coarse = {"--kappa-points", "5", "--refine", "2"};
+    const json precise = calibrate(f, rsd_table(f, base, 1.0, "rsd_1x.csv"), coarse);
+    const json noisy = calibrate(f, rsd_table(f, base, 3.0, "rsd_3x.csv"), coarse);
     CHECK(precise["measured"]["layout"] == "rsd");
     REQUIRE(precise["identifiable"] == true);
     INFO(precise["finding"].get<std::string>() << " / " << noisy["finding"].get<std::string>());
@@ -136,7 +144,8 @@ TEST_CASE("calibrate: synthetic data recovered, noise, a flat case, verify and d
   }
 
   SECTION("data that cannot tell kappa are said so, and verify refuses to apply them") {
-    const json flat = calibrate(f, rsd_table(f, f.fit.at(0.02), 1000.0, "rsd_flat.csv"));
+    const json flat = calibrate(f, rsd_table(f, f.fit.at(0.02), 1000.0, "rsd_flat.csv"),
+                                {"--kappa-points", "3", "--refine", "0"});
     CHECK(flat["identifiable"] == false);
     CHECK(flat["kappa"].is_null());
     CHECK(flat["applies"].is_null());
@@ -160,7 +169,7 @@ TEST_CASE("calibrate: synthetic data recovered, noise, a flat case, verify and d
     const std::string csv = slurp(f.dir / "calibration.csv");
     CHECK(csv.rfind("kappa,chi2,wall_time_s\n", 0) == 0);
     CHECK(slurp(f.dir / "calibration.txt").find("scaleup calibrate: ") == 0);
-    CHECK(c["profile"].size() >= 11);
+    CHECK(c["profile"].size() >= 7);
     CHECK(c["fit"]["degrees_of_freedom"].get<int>() + 1 ==
           static_cast<int>(c["measured"]["points"].size()));
   }

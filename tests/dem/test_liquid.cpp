@@ -25,6 +25,20 @@ double rsd_all(const Simulation& sim) {
   return std::sqrt(ss / (c.size() - 1)) / mean;
 }
 
+// A two-sphere column resting on the (locally flat) bottom of a very large drum, the upper
+// sphere holding twice its capacity: the scene made so, and the spheres.
+std::vector<ParticleState> resting_column(Scene& s, double r, double capacity) {
+  s.liquid->transfer = LiquidModel::Transfer::per_step;
+  s.drum_diameter_m = 100.0;
+  s.gravity_m_per_s2 = 9.81;
+  std::vector<ParticleState> two(2);
+  two[0].position = Vec3(0.0, -50.0 + 0.9999 * r, 0.5);
+  two[1].position = Vec3(0.0, -50.0 + 2.9997 * r, 0.5);
+  two[0].radius_m = two[1].radius_m = r;
+  two[1].liquid_kg = 2.0 * capacity;
+  return two;
+}
+
 }  // namespace
 
 TEST_CASE("a particle under a nozzle receives Q t and fills when predicted", "[dem][liquid][spray]") {
@@ -69,16 +83,7 @@ TEST_CASE("two particles in contact even out as kappa predicts", "[dem][liquid][
   const double capacity = 0.6e-3 * particle_mass(r, s.particle) * 1000.0;
 
   SECTION("per_step: the difference falls by (1 - 2 kappa) every step of the contact") {
-    s.liquid->transfer = LiquidModel::Transfer::per_step;
-    s.drum_diameter_m = 100.0;
-    s.gravity_m_per_s2 = 9.81;
-    // A two-sphere column resting on the (locally flat) bottom of a very large drum.
-    std::vector<ParticleState> two(2);
-    two[0].position = Vec3(0.0, -50.0 + 0.9999 * r, 0.5);
-    two[1].position = Vec3(0.0, -50.0 + 2.9997 * r, 0.5);
-    two[0].radius_m = two[1].radius_m = r;
-    two[1].liquid_kg = 2.0 * capacity;
-    Simulation sim(s, two);
+    Simulation sim(s, resting_column(s, r, capacity));
     long steps_in_contact = 0;
     for (int k = 0; k < 400; ++k) {
       sim.step();
@@ -194,17 +199,9 @@ TEST_CASE("set_transfer_coefficient changes kappa from the next step on, within 
   // The resting column of the per_step case above: the difference falls by (1 - 2 kappa) a step.
   Scene s = open_space(0.5, 0.8, 0.0);
   s.liquid = LiquidModel{};
-  s.liquid->transfer = LiquidModel::Transfer::per_step;
-  s.drum_diameter_m = 100.0;
-  s.gravity_m_per_s2 = 9.81;
   const double r = 0.5 * s.particle_size.mean_m;
   const double capacity = 0.6e-3 * particle_mass(r, s.particle) * 1000.0;
-  std::vector<ParticleState> two(2);
-  two[0].position = Vec3(0.0, -50.0 + 0.9999 * r, 0.5);
-  two[1].position = Vec3(0.0, -50.0 + 2.9997 * r, 0.5);
-  two[0].radius_m = two[1].radius_m = r;
-  two[1].liquid_kg = 2.0 * capacity;
-  Simulation sim(s, two);
+  Simulation sim(s, resting_column(s, r, capacity));
   sim.step(200);
   sim.set_transfer_coefficient(0.03);
   CHECK(sim.scene().liquid->transfer_coefficient == 0.03);
