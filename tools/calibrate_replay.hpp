@@ -35,8 +35,8 @@ Recording record_replay(const dem::Scene& scene, const std::string& path, int th
 // The experiment sampler's contents (Sec. 4.1: five samples on the bed's surface, liquid over dry
 // mass) at each of `times_since_spray_s` (ascending, within the run), replayed from the recording
 // with `kappa` and droplets drawn from `droplet_seed`. One vector of sample contents per time.
-// Throws dem::GuardTripped when a content is no longer finite and >= 0: per_step transfer at a
-// kappa times a particle's contacts above about 1/2 overshoots and grows without bound.
+// Throws dem::GuardTripped when the transfer gives a particle more than it holds (per_step at a
+// kappa times a particle's contacts above 1: the engine's guard).
 std::vector<std::vector<double>> replay_samples(const Recording& recording, double kappa,
                                                 std::uint64_t droplet_seed,
                                                 const std::vector<double>& times_since_spray_s);

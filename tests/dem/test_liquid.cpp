@@ -219,3 +219,31 @@ TEST_CASE("set_transfer_coefficient changes kappa from the next step on, within 
   Simulation no_liquid(dry, std::vector<ParticleState>(1));
   CHECK_THROWS_AS(no_liquid.set_transfer_coefficient(0.01), scaleup::InputError);
 }
+
+TEST_CASE("a transfer that gives a particle more than it holds trips the guard",
+          "[dem][liquid][transfer]") {
+  // A supersaturated sphere touching three dry ones, per_step at kappa 0.5: it would give
+  // 3 x 0.5 of its liquid in one pass (Q_tr = kappa (m_i - m_j) to each partner).
+  Scene s = open_space(0.5);
+  s.liquid = LiquidModel{};
+  s.liquid->transfer = LiquidModel::Transfer::per_step;
+  s.liquid->transfer_coefficient = 0.5;
+  s.particle_count = 4;
+  const double r = 0.5 * s.particle_size.mean_m;
+  const double capacity = 0.6e-3 * particle_mass(r, s.particle) * 1000.0;
+  std::vector<ParticleState> star(4);
+  star[1].position = Vec3(1.99 * r, 0.0, 0.5);
+  star[2].position = Vec3(-1.99 * r, 0.0, 0.5);
+  star[3].position = Vec3(0.0, 1.99 * r, 0.5);
+  star[0].position = Vec3(0.0, 0.0, 0.5);
+  for (ParticleState& p : star) p.radius_m = r;
+  star[0].liquid_kg = 2.0 * capacity;
+  Simulation sim(s, star);
+  CHECK_THROWS_WITH(sim.step(5), Catch::Matchers::Contains("fell below zero") &&
+                                     Catch::Matchers::Contains("lower kappa"));
+  // At kappa 0.1 it gives 0.3 of the difference: no guard.
+  s.liquid->transfer_coefficient = 0.1;
+  Simulation gentle(s, star);
+  CHECK_NOTHROW(gentle.step(5));
+  CHECK(gentle.liquid_kg()[0] > 0.0);
+}

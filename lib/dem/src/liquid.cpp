@@ -105,8 +105,8 @@ void Simulation::Impl::transfer_step() {
     }
     liquid_delta[i] = -out;
   }
-  long over = 0;
-#pragma omp parallel for num_threads(thread_count) if (n >= parallel_threshold) schedule(static) reduction(+ : over)
+  long over = 0, below_zero = 0;
+#pragma omp parallel for num_threads(thread_count) if (n >= parallel_threshold) schedule(static) reduction(+ : over, below_zero)
   for (std::size_t j = 0; j < n; ++j) {
     double in = 0.0;
     for (int q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) in += pair_flow[nl.in_pair[q]];
@@ -116,8 +116,20 @@ void Simulation::Impl::transfer_step() {
       if (scene.liquid->mass_follows_liquid) p.set_mass(j, dry_mass[j] + liquid[j]);
     }
     over += liquid[j] > capacity[j];
+    below_zero += liquid[j] < 0.0;
   }
   supersaturated = over;
+  if (below_zero > 0) throw_transfer_overshoot();
+}
+
+// A particle gives kappa (m_i - m_j) to each drier partner in one pass: with kappa times its
+// contacts above 1, it gives more than it holds, and the contents oscillate with a growing
+// amplitude. Stopped at the first negative content, before anything is not finite.
+void Simulation::Impl::throw_transfer_overshoot() const {
+  throw GuardTripped("liquid transfer: a particle's liquid fell below zero at kappa = " +
+                     show_value(nlohmann::json(scene.liquid->transfer_coefficient)) +
+                     " (" + transfer_name(scene.liquid->transfer) + "): kappa times a particle's "
+                     "contacts exceeds 1, so it gives more than it holds; lower kappa");
 }
 
 }  // namespace scaleup::dem

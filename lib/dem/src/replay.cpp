@@ -335,6 +335,7 @@ void Simulation::Impl::replay_transfer(long s) {
     if (r.out[i] == 0.0 && r.in[i] == 0.0) continue;  // already applied (listed twice)
     const bool was_over = liquid[i] > capacity[i];
     liquid[i] += -r.out[i] + r.in[i];
+    if (liquid[i] < 0.0) throw_transfer_overshoot();
     supersaturated += static_cast<long>(liquid[i] > capacity[i]) - static_cast<long>(was_over);
     r.out[i] = r.in[i] = 0.0;
   }

@@ -128,6 +128,7 @@ struct Simulation::Impl : WallHistory, LiquidState, Guards {
   void setup_liquid();
   void spray_step();
   void transfer_step();
+  [[noreturn]] void throw_transfer_overshoot() const;  // GuardTripped: kappa gives more than held
   void absorb(std::size_t i, double kg);  // adds liquid and, if asked, its mass
   void deliver_droplet(std::size_t hit);   // one droplet (or the last remainder) to `hit`
   // The particle the next nozzle's droplet lands on, drawn with `rng` (liquid.cpp).
