@@ -71,7 +71,7 @@ const Fixture& fixture() {
     for (double kappa : truths) {
       const Run r = run_scaleup(with({"calibrate", lab, "--out", x.dir.string(), "--synthesize",
                                       name_of(kappa), "--sample-every", "1 rev", "--flows", "fit",
-                                      "--experiments", "3"},
+                                      "--experiments", "3", "--noise", "0.02"},
                                      tiny));
       INFO(r.err);
       REQUIRE(r.exit_code == 0);
