@@ -62,8 +62,9 @@ json calibrate(const Fixture& f, const fs::path& measured, const std::vector<std
   return json::parse(r.out);
 }
 
-// Synthetic samples at each true kappa (two experiments on the fit's two fillings, each with
-// droplets of its own), then the fit of each. The two fillings are recorded once.
+// Synthetic samples at each true kappa (three experiments on the fit's three fillings, each with
+// droplets of its own and 2 % noise on each content), then the fit of each. The three fillings
+// are recorded once.
 const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture x;
