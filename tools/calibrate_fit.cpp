@@ -106,7 +106,8 @@ rsd::RsdPoint model_point(const Measurements& m, std::size_t k, const FitSetting
   }
   const double t = m.points[k].time_s;
   if (filling_means.empty())
-    throw InputError("--measured: time " + std::to_string(t) + " s after the spray starts is too "
+    throw InputError("--measured: time " + std::to_string(t) +
+                     " s after the spray starts is too "
                      "early: no liquid has reached the sampled surface in the simulation yet");
   rsd::RsdPoint p;
   p.time_s = t;
@@ -133,7 +134,8 @@ std::vector<std::vector<double>> filling_curves(
       int count = 0;
       for (std::size_t d = 0; d < seeds; ++d)
         for (int i = 0; i < s.instants; ++i)
-          if (const auto& r = rsd_by_run[f * seeds + d][k * static_cast<std::size_t>(s.instants) + i])
+          if (const auto& r =
+                  rsd_by_run[f * seeds + d][k * static_cast<std::size_t>(s.instants) + i])
             sum += *r, ++count;
       if (count == 0) return {};
       out[f].push_back(sum / count);
@@ -158,7 +160,8 @@ Replayed replay_all(const std::vector<Recording>& recs, const std::vector<double
     const auto start = std::chrono::steady_clock::now();
     const std::size_t run = job % runs;
     try {
-      flat[job] = replay_rsd(recs[run / seeds], kappas[job / runs], s.droplet_seeds[run % seeds], times);
+      flat[job] =
+          replay_rsd(recs[run / seeds], kappas[job / runs], s.droplet_seeds[run % seeds], times);
     } catch (const dem::GuardTripped&) {
       diverged[job] = 1;
     }
@@ -166,10 +169,12 @@ Replayed replay_all(const std::vector<Recording>& recs, const std::vector<double
   });
   Replayed out;
   for (std::size_t c = 0; c < kappas.size(); ++c) {
-    out.diverged.push_back(std::any_of(diverged.begin() + c * runs, diverged.begin() + (c + 1) * runs,
+    out.diverged.push_back(std::any_of(diverged.begin() + c * runs,
+                                       diverged.begin() + (c + 1) * runs,
                                        [](char d) { return d != 0; }));
     out.rsd.emplace_back(flat.begin() + c * runs, flat.begin() + (c + 1) * runs);
-    out.wall_s.push_back(std::accumulate(wall.begin() + c * runs, wall.begin() + (c + 1) * runs, 0.0));
+    out.wall_s.push_back(
+        std::accumulate(wall.begin() + c * runs, wall.begin() + (c + 1) * runs, 0.0));
   }
   return out;
 }
@@ -202,9 +207,8 @@ std::vector<Candidate> evaluate_candidates(const std::vector<Recording>& recs,
   return out;
 }
 
-std::vector<Candidate> profile_candidates(const std::vector<Recording>& recs,
-                                          const Measurements& m, const FitSettings& s,
-                                          int rounds) {
+std::vector<Candidate> profile_candidates(const std::vector<Recording>& recs, const Measurements& m,
+                                          const FitSettings& s, int rounds) {
   std::vector<Candidate> all = evaluate_candidates(recs, m, s);
   for (int round = 0; round < rounds; ++round) {
     const auto best = std::min_element(all.begin(), all.end(), [](const auto& a, const auto& b) {
@@ -217,7 +221,8 @@ std::vector<Candidate> profile_candidates(const std::vector<Recording>& recs,
     if (i + 1 < all.size()) more.kappas.push_back(std::sqrt(all[i].kappa * all[i + 1].kappa));
     std::vector<Candidate> added = evaluate_candidates(recs, m, more);
     all.insert(all.end(), added.begin(), added.end());
-    std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.kappa < b.kappa; });
+    std::sort(all.begin(), all.end(),
+              [](const auto& a, const auto& b) { return a.kappa < b.kappa; });
   }
   return all;
 }
@@ -240,7 +245,8 @@ std::vector<CurveAt> curves_at(const std::vector<Recording>& recs, const Measure
     for (std::size_t k = 0; k < m.points.size(); ++k)
       curve.model.push_back(model_point(m, k, s, recs.size(), r.rsd[c]));
     std::vector<std::vector<std::optional<double>>> on_grid;
-    for (const auto& run : r.rsd[c]) on_grid.emplace_back(run.begin() + measured_instants, run.end());
+    for (const auto& run : r.rsd[c])
+      on_grid.emplace_back(run.begin() + measured_instants, run.end());
     for (std::size_t g = 0; g < grid_s.size(); ++g) {
       try {
         curve.rsd.push_back(model_point(grid, g, s, recs.size(), on_grid).rsd);

@@ -15,7 +15,7 @@
 namespace scaleup::cli {
 
 struct FitSettings {
-  std::vector<double> kappas;              // ascending, > 0
+  std::vector<double> kappas;                // ascending, > 0
   std::vector<std::uint64_t> droplet_seeds;  // the same for every kappa: their noise cancels
   // The sampler is read at `instants` rotation times spaced `instant_spacing_rev` apart around
   // each measured time; one, as the lab reads it, by default (README, calibrate).
@@ -35,8 +35,8 @@ struct Candidate {
   double kappa = 0;
   std::vector<rsd::RsdPoint> model;  // at the measured times
   double chi2 = 0;
-  double wall_s = 0;                 // its replays, summed over seeds
-  bool diverged = false;             // the transfer grew without bound: no model, no chi^2
+  double wall_s = 0;      // its replays, summed over seeds
+  bool diverged = false;  // the transfer grew without bound: no model, no chi^2
 };
 
 struct CurveAt {
@@ -53,13 +53,15 @@ std::vector<Candidate> evaluate_candidates(const std::vector<Recording>& recordi
 // The grid, then `rounds` of refinement: each adds the geometric midpoints between the best
 // candidate so far and its neighbours, so that a profile sharper than the grid (precise data)
 // still has nodes near its minimum. Ascending in kappa.
-std::vector<Candidate> profile_candidates(const std::vector<Recording>& recordings, const Measurements& measured,
-                                          const FitSettings& s, int rounds);
+std::vector<Candidate> profile_candidates(const std::vector<Recording>& recordings,
+                                          const Measurements& measured, const FitSettings& s,
+                                          int rounds);
 
 // The simulated curve at each of `kappas` on `grid_s` (times since the spray started) and at the
 // measured times, for the plot and the residuals.
-std::vector<CurveAt> curves_at(const std::vector<Recording>& recordings, const Measurements& measured,
-                               const FitSettings& s, const std::vector<double>& kappas,
+std::vector<CurveAt> curves_at(const std::vector<Recording>& recordings,
+                               const Measurements& measured, const FitSettings& s,
+                               const std::vector<double>& kappas,
                                const std::vector<double>& grid_s);
 
 // The sampler's RSD of one instant's contents; nullopt before liquid reached the samples.

@@ -17,8 +17,7 @@ double seconds_per_revolution(const dem::Scene& scene) {
   return 2.0 * std::numbers::pi / scene.speed_rad_per_s;
 }
 
-Recording described(const dem::Scene& scene, const std::string& path,
-                    const dem::Simulation& sim) {
+Recording described(const dem::Scene& scene, const std::string& path, const dem::Simulation& sim) {
   Recording r;
   r.scene = scene;
   r.path = path;

@@ -18,8 +18,8 @@ struct Recording {
   double spray_start_rotation_s = 0;  // drum rotation time when the spray starts
   double run_end_rotation_s = 0;      // the run's last instant (spray and the rotation after it)
   long particles = 0;
-  double wall_s = 0;                  // the recording's own time (0 when reused)
-  bool reused = false;                // an earlier calibrate's recording for the same scene
+  double wall_s = 0;    // the recording's own time (0 when reused)
+  bool reused = false;  // an earlier calibrate's recording for the same scene
   dem::Simulation::ReplayStatus status;
 };
 

@@ -41,8 +41,11 @@ json residuals_json(const Measurements& m, const CurveAt& best) {
   for (std::size_t k = 0; k < m.points.size(); ++k) {
     const rsd::RsdPoint &a = m.points[k], &b = best.model[k];
     const double sigma = std::sqrt(a.sigma * a.sigma + b.sigma * b.sigma);
-    out.push_back({{"time_s", a.time_s}, {"measured", a.rsd}, {"model", b.rsd},
-                   {"sigma_measured", a.sigma}, {"sigma_model", b.sigma},
+    out.push_back({{"time_s", a.time_s},
+                   {"measured", a.rsd},
+                   {"model", b.rsd},
+                   {"sigma_measured", a.sigma},
+                   {"sigma_model", b.sigma},
                    {"normalised", (a.rsd - b.rsd) / sigma}});
   }
   return out;
@@ -58,8 +61,9 @@ json recording_json(const Recording& r) {
           {"steady_flow_detected", r.status.steady_detected},
           {"recorded_steps", r.status.recorded_steps},
           {"recording_mib", r.status.recording_mib},
-          {"why", "the spray starts after the replay has begun, so the recorded state holds no "
-                  "liquid and every kappa is replayed from the same flow"}};
+          {"why",
+           "the spray starts after the replay has begun, so the recorded state holds no "
+           "liquid and every kappa is replayed from the same flow"}};
 }
 
 }  // namespace
@@ -74,32 +78,37 @@ json calibration_json(const CalibrationResult& r, const Measurements& m, const F
   j["interval_95"] = {p.low, p.high};
   j["interval_open"] = {{"low", p.low_open}, {"high", p.high_open}};
   j["transfer"] = context.at("transfer");
-  j["applies"] = p.identifiable ? json{{"transfer_coefficient", p.best},
-                                       {"transfer", context.at("transfer")}}
-                                : json();
+  j["applies"] = p.identifiable
+                     ? json{{"transfer_coefficient", p.best}, {"transfer", context.at("transfer")}}
+                     : json();
   j["warnings"] = json::array();
   if (p.reduced_chi2 > 2.0) {
     char w[400];
-    std::snprintf(w, sizeof w,
-                  "the simulated curve misses the data by more than their errors allow (reduced "
-                  "chi^2 %.3g > 2): the measured drum's flow differs from the recorded ones by more "
-                  "than the fillings' spread shows, and the interval is then too narrow (README, "
-                  "calibrate)", p.reduced_chi2);
+    std::snprintf(
+        w, sizeof w,
+        "the simulated curve misses the data by more than their errors allow (reduced "
+        "chi^2 %.3g > 2): the measured drum's flow differs from the recorded ones by more "
+        "than the fillings' spread shows, and the interval is then too narrow (README, "
+        "calibrate)",
+        p.reduced_chi2);
     j["warnings"].push_back(w);
   }
   j["fit"] = {{"chi2_min", p.chi2_min},
               {"degrees_of_freedom", p.degrees_of_freedom},
               {"reduced_chi2", p.reduced_chi2},
               {"threshold", p.threshold},
-              {"method", "generalised least squares of the RSD at the measured times, errors "
-                         "correlated between times as the fillings' curves are (shrunk); 95 % "
-                         "profile-likelihood interval on a Steffen spline of chi^2 in log10 kappa: "
-                         "chi^2 <= min + 3.84, or min + F(1, n - 1; 0.95) s^2 when the reduced "
-                         "chi^2 s^2 exceeds 1"}};
+              {"method",
+               "generalised least squares of the RSD at the measured times, errors "
+               "correlated between times as the fillings' curves are (shrunk); 95 % "
+               "profile-likelihood interval on a Steffen spline of chi^2 in log10 kappa: "
+               "chi^2 <= min + 3.84, or min + F(1, n - 1; 0.95) s^2 when the reduced "
+               "chi^2 s^2 exceeds 1"}};
   json profile = json::array();
   for (const Candidate& c : r.candidates)
-    profile.push_back({{"kappa", c.kappa}, {"chi2", c.diverged ? json() : json(c.chi2)},
-                       {"diverged", c.diverged}, {"wall_time_s", c.wall_s},
+    profile.push_back({{"kappa", c.kappa},
+                       {"chi2", c.diverged ? json() : json(c.chi2)},
+                       {"diverged", c.diverged},
+                       {"wall_time_s", c.wall_s},
                        {"model", points_json(c.model)}});
   j["profile"] = profile;
   j["measured"] = measured_json(m, context);
@@ -107,11 +116,15 @@ json calibration_json(const CalibrationResult& r, const Measurements& m, const F
   json curves = json::array();
   const char* roles[] = {"best", "interval low", "interval high"};
   for (std::size_t c = 0; c < r.curves.size(); ++c)
-    curves.push_back({{"role", roles[std::min<std::size_t>(c, 2)]}, {"kappa", r.curves[c].kappa},
-                      {"time_s", r.curves[c].time_s}, {"rsd", r.curves[c].rsd}});
+    curves.push_back({{"role", roles[std::min<std::size_t>(c, 2)]},
+                      {"kappa", r.curves[c].kappa},
+                      {"time_s", r.curves[c].time_s},
+                      {"rsd", r.curves[c].rsd}});
   j["curves"] = curves;
-  j["settings"] = {{"grid_kappas", fit.kappas}, {"droplet_seeds", fit.droplet_seeds},
-                   {"instants", fit.instants}, {"instant_spacing_rev", fit.instant_spacing_rev}};
+  j["settings"] = {{"grid_kappas", fit.kappas},
+                   {"droplet_seeds", fit.droplet_seeds},
+                   {"instants", fit.instants},
+                   {"instant_spacing_rev", fit.instant_spacing_rev}};
   j["recordings"] = json::array();
   double recording_s = 0;
   bool reused = true;
@@ -122,8 +135,10 @@ json calibration_json(const CalibrationResult& r, const Measurements& m, const F
   }
   for (const char* key : {"lab_case_file", "lab_case", "fidelity", "scene", "seed"})
     j[key] = context.at(key);
-  j["timings"] = {{"recording_s", recording_s}, {"recordings_reused", reused},
-                  {"particles", recs.front().particles}, {"fit_s", r.fit_wall_s},
+  j["timings"] = {{"recording_s", recording_s},
+                  {"recordings_reused", reused},
+                  {"particles", recs.front().particles},
+                  {"fit_s", r.fit_wall_s},
                   {"evaluations", r.evaluations},
                   {"seconds_per_evaluation", r.fit_wall_s / std::max(1, r.evaluations)},
                   {"wall_time_s", r.wall_s}};
@@ -143,15 +158,16 @@ std::string calibration_text(const json& c) {
     for (const json& m : c["transfer_modes"]) {
       char mode[400];
       std::snprintf(mode, sizeof mode, "  %s %s: %s (chi^2 min %.3g)\n",
-                    m["chosen"].get<bool>() ? "kept   " : "not kept", m["transfer"].get<std::string>().c_str(),
+                    m["chosen"].get<bool>() ? "kept   " : "not kept",
+                    m["transfer"].get<std::string>().c_str(),
                     m["finding"].get<std::string>().c_str(), m["chi2_min"].get<double>());
       out += mode;
     }
   std::snprintf(line, sizeof line,
                 "  fit: chi^2 %.3g for %d degrees of freedom (reduced %.3g)\n\n"
-                "  %10s  %10s\n", c["fit"]["chi2_min"].get<double>(),
-                c["fit"]["degrees_of_freedom"].get<int>(), c["fit"]["reduced_chi2"].get<double>(),
-                "kappa", "chi^2");
+                "  %10s  %10s\n",
+                c["fit"]["chi2_min"].get<double>(), c["fit"]["degrees_of_freedom"].get<int>(),
+                c["fit"]["reduced_chi2"].get<double>(), "kappa", "chi^2");
   out += line;
   for (const json& p : c["profile"]) {
     if (p["diverged"].get<bool>())
@@ -161,7 +177,9 @@ std::string calibration_text(const json& c) {
                     p["chi2"].get<double>());
     out += line;
   }
-  out += "\n  residuals at the best kappa (time, measured, simulated, (measured - simulated) / sigma):\n";
+  out +=
+      "\n  residuals at the best kappa (time, measured, simulated, (measured - simulated) / "
+      "sigma):\n";
   for (const json& r : c["residuals"]) {
     std::snprintf(line, sizeof line, "  %8.1f min  %7.4f  %7.4f  %+6.2f\n",
                   r["time_s"].get<double>() / 60.0, r["measured"].get<double>(),
@@ -174,9 +192,8 @@ std::string calibration_text(const json& c) {
                 t["recordings_reused"].get<bool>()
                     ? "reused"
                     : duration_text(t["recording_s"].get<double>()).c_str(),
-                t["particles"].get<long>(),
-                duration_text(t["fit_s"].get<double>()).c_str(), t["evaluations"].get<int>(),
-                t["seconds_per_evaluation"].get<double>());
+                t["particles"].get<long>(), duration_text(t["fit_s"].get<double>()).c_str(),
+                t["evaluations"].get<int>(), t["seconds_per_evaluation"].get<double>());
   return out + line;
 }
 

@@ -8,13 +8,14 @@ AppliedCalibration read_calibration(const std::string& path) {
   const std::string shown = input_excerpt(path, 200);
   const nlohmann::json j = read_json_file(path);
   const InputObject top(j, shown);
-  if (!top.has("applies")) top.fail("applies", "missing (not a calibration.json of scaleup calibrate)");
+  if (!top.has("applies"))
+    top.fail("applies", "missing (not a calibration.json of scaleup calibrate)");
   if (top.raw("applies").is_null())
-    top.fail("applies", "that calibration could not tell kappa from its data (see its "
-                        "\"finding\"), so there is nothing to apply");
+    top.fail("applies",
+             "that calibration could not tell kappa from its data (see its "
+             "\"finding\"), so there is nothing to apply");
   const InputObject applies = top.object("applies");
-  if (!applies.has("transfer_coefficient"))
-    applies.fail("transfer_coefficient", "missing");
+  if (!applies.has("transfer_coefficient")) applies.fail("transfer_coefficient", "missing");
   AppliedCalibration c;
   c.file = path;
   dem::read_transfer_law(applies, c.law);

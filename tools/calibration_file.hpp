@@ -12,8 +12,8 @@ namespace scaleup::cli {
 
 struct AppliedCalibration {
   std::string file;
-  dem::LiquidModel law;     // kappa and transfer mode from the file's "applies"
-  nlohmann::json record;    // what a report shows: the file, kappa, interval, finding, lab case
+  dem::LiquidModel law;   // kappa and transfer mode from the file's "applies"
+  nlohmann::json record;  // what a report shows: the file, kappa, interval, finding, lab case
 };
 
 // Reads FILE's "applies": {"transfer_coefficient", "transfer"} by the transfer law's own bounds

@@ -87,23 +87,27 @@ Setup set_up(const CalibrateOptions& o) {
   json dem_block;
   const json lib_input = dem::without_dem_block(s.input, dem_block);
   s.settings = dem::read_model_settings(dem_block);
-  if (o.transfer == "per_contact") s.settings.transfer = dem::LiquidModel::Transfer::per_contact;
-  else if (o.transfer == "per_step") s.settings.transfer = dem::LiquidModel::Transfer::per_step;
+  if (o.transfer == "per_contact")
+    s.settings.transfer = dem::LiquidModel::Transfer::per_contact;
+  else if (o.transfer == "per_step")
+    s.settings.transfer = dem::LiquidModel::Transfer::per_step;
   else if (o.transfer == "both" && o.synthesize)
-    throw InputError("--transfer = \"both\": synthetic data come from one law; give per_contact "
-                     "or per_step with --synthesize");
+    throw InputError(
+        "--transfer = \"both\": synthetic data come from one law; give per_contact "
+        "or per_step with --synthesize");
   else if (!o.transfer.empty() && o.transfer != "both")
     throw InputError("--transfer = " + show_value(json(o.transfer)) +
                      ": expected per_contact, per_step or both");
   s.fidelity = fidelity_from(o.fidelity);
   if (!s.fidelity.replay_revolutions)
-    throw InputError("--replay = off: calibrate replays the liquid over one recorded flow for "
-                     "every kappa; give --replay K (default 1)");
+    throw InputError(
+        "--replay = off: calibrate replays the liquid over one recorded flow for "
+        "every kappa; give --replay K (default 1)");
   s.drum = read_drum_setting(lib_input);
   s.lab = dem::scene_for_drum(s.drum, s.fidelity, s.settings, static_cast<std::uint64_t>(o.seed));
   s.scene = calibration_scene(s.lab.scene);
-  s.run_after_spray_s = s.scene.revolutions * 2.0 * M_PI / s.scene.speed_rad_per_s -
-                        s.scene.spray->start_delay_s;
+  s.run_after_spray_s =
+      s.scene.revolutions * 2.0 * M_PI / s.scene.speed_rad_per_s - s.scene.spray->start_delay_s;
   if (o.synthesize) s.synthetic_times_s = sampling_times(o, s);
   if (o.flows != "own" && o.flows != "fit")
     throw InputError("--flows = " + show_value(json(o.flows)) + ": expected own or fit");
@@ -113,7 +117,8 @@ Setup set_up(const CalibrateOptions& o) {
 void check_times(const Measurements& m, const Setup& s, const std::string& file) {
   for (const rsd::RsdPoint& p : m.points) {
     if (!(p.time_s > 0.0))
-      throw InputError("--measured = " + file + ": time 0 s: the RSD at the start of spraying "
+      throw InputError("--measured = " + file +
+                       ": time 0 s: the RSD at the start of spraying "
                        "has no liquid to measure; give times after it");
     if (p.time_s > s.run_after_spray_s * (1 + 1e-9))
       throw InputError("--measured = " + file + ": time " + json(p.time_s).dump() +
@@ -154,8 +159,8 @@ std::vector<Recording> record_fillings(const CalibrateOptions& o, const Setup& s
     const std::uint64_t seed = first + i;
     const dem::Scene scene =
         calibration_scene(dem::scene_for_drum(s.drum, s.fidelity, s.settings, seed).scene);
-    recs[i] = record_replay(scene, o.out_dir + "/" + name + "_seed" + std::to_string(seed) + ".ckpt",
-                            threads);
+    recs[i] = record_replay(
+        scene, o.out_dir + "/" + name + "_seed" + std::to_string(seed) + ".ckpt", threads);
   });
   return recs;
 }
@@ -171,15 +176,16 @@ void run_synthesize(const CalibrateOptions& o, const Setup& s, const std::string
                       (own ? "synthetic_" : "recording_") + mode);
   std::vector<std::vector<std::vector<double>>> contents(recs.size());
   run_on_cores(contents.size(), cores_of(o), [&](std::size_t e) {
-    contents[e] = replay_samples(recs[e], *o.synthesize, synthetic_seed(o.seed, static_cast<int>(e)),
-                                 times);
+    contents[e] =
+        replay_samples(recs[e], *o.synthesize, synthetic_seed(o.seed, static_cast<int>(e)), times);
   });
   std::mt19937_64 rng(static_cast<std::uint64_t>(o.seed) ^ 0x5eedULL);
   std::normal_distribution<double> unit(0.0, 1.0);
   const char* names[] = {"LL", "L", "C", "R", "RR"};
   std::string csv = "# scaleup calibrate --synthesize " + json(*o.synthesize).dump() +
-                    ": the lab case " + input_excerpt(o.input_file, 200) + " sampled as in Sec. 4.1, " +
-                    std::to_string(o.experiments) + " experiment(s) on flows \"" + o.flows + "\", relative noise " +
+                    ": the lab case " + input_excerpt(o.input_file, 200) +
+                    " sampled as in Sec. 4.1, " + std::to_string(o.experiments) +
+                    " experiment(s) on flows \"" + o.flows + "\", relative noise " +
                     json(o.noise).dump() + "\ntime_s,position,water_content_dry_basis,experiment\n";
   for (std::size_t k = 0; k < times.size(); ++k)
     for (int e = 0; e < o.experiments; ++e)
@@ -208,7 +214,8 @@ ModeFit fit_mode(const CalibrateOptions& o, Setup s, const Measurements& measure
   ModeFit m;
   s.settings.transfer = transfer;
   m.mode = dem::transfer_name(transfer);
-  m.recs = record_fillings(o, s, static_cast<std::uint64_t>(o.seed), o.fillings, "recording_" + m.mode);
+  m.recs =
+      record_fillings(o, s, static_cast<std::uint64_t>(o.seed), o.fillings, "recording_" + m.mode);
   m.fit.kappas = kappa_grid(o);
   for (int d = 0; d < o.droplet_seeds; ++d) m.fit.droplet_seeds.push_back(fit_seed(o.seed, d));
   m.fit.instants = o.instants;
@@ -221,9 +228,11 @@ ModeFit fit_mode(const CalibrateOptions& o, Setup s, const Measurements& measure
   for (const Candidate& c : result.candidates)
     if (!c.diverged) kappas.push_back(c.kappa), chi2.push_back(c.chi2);
   if (kappas.size() < 3)
-    throw InputError("--kappa-max = " + show_value(json(o.kappa_max)) + ": the transfer diverges "
-                     "at all but " + std::to_string(kappas.size()) + " of the kappas tried (" +
-                     m.mode + "); give a smaller range");
+    throw InputError("--kappa-max = " + show_value(json(o.kappa_max)) +
+                     ": the transfer diverges "
+                     "at all but " +
+                     std::to_string(kappas.size()) + " of the kappas tried (" + m.mode +
+                     "); give a smaller range");
   result.profile = rsd::profile_fit(kappas, chi2, measured.points.size(), "kappa");
   std::vector<double> grid;
   for (int g = 1; g <= 60; ++g) grid.push_back(s.run_after_spray_s * g / 60.0);
@@ -245,9 +254,10 @@ void run_calibrate(const CalibrateOptions& o) {
     check_times(measured, s, input_excerpt(o.measured_file, 200));
   }
   make_directory(o.out_dir);
-  std::fprintf(stderr, "scaleup calibrate: the lab slice (%ld particles) is recorded with %d "
-               "filling(s), then replayed for each kappa\n", s.lab.scene.particle_count.value_or(0),
-               o.synthesize ? o.experiments : o.fillings);
+  std::fprintf(stderr,
+               "scaleup calibrate: the lab slice (%ld particles) is recorded with %d "
+               "filling(s), then replayed for each kappa\n",
+               s.lab.scene.particle_count.value_or(0), o.synthesize ? o.experiments : o.fillings);
   if (o.synthesize) return run_synthesize(o, s, dem::transfer_name(s.settings.transfer));
   // With --transfer both, each law is fitted over recordings of its own (per_step's replay
   // needs the contacts' ends), and the one whose best fit misses the data least is kept.
@@ -263,15 +273,22 @@ void run_calibrate(const CalibrateOptions& o) {
     if (fits[i].result.profile.chi2_min < fits[chosen].result.profile.chi2_min) chosen = i;
   ModeFit& m = fits[chosen];
   m.result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  json report = calibration_json(m.result, measured, m.fit, m.recs, {
-      {"lab_case_file", o.input_file}, {"lab_case", s.input}, {"measured_file", o.measured_file},
-      {"transfer", m.mode}, {"fidelity", to_json(s.fidelity)}, {"scene", s.lab.description},
-      {"seed", o.seed}, {"version", SCALEUP_VERSION}});
+  json report = calibration_json(m.result, measured, m.fit, m.recs,
+                                 {{"lab_case_file", o.input_file},
+                                  {"lab_case", s.input},
+                                  {"measured_file", o.measured_file},
+                                  {"transfer", m.mode},
+                                  {"fidelity", to_json(s.fidelity)},
+                                  {"scene", s.lab.description},
+                                  {"seed", o.seed},
+                                  {"version", SCALEUP_VERSION}});
   json modes = json::array();
   for (const ModeFit& f : fits)
-    modes.push_back({{"transfer", f.mode}, {"finding", f.result.profile.finding},
+    modes.push_back({{"transfer", f.mode},
+                     {"finding", f.result.profile.finding},
                      {"chi2_min", f.result.profile.chi2_min},
-                     {"reduced_chi2", f.result.profile.reduced_chi2}, {"chosen", &f == &m}});
+                     {"reduced_chi2", f.result.profile.reduced_chi2},
+                     {"chosen", &f == &m}});
   report["transfer_modes"] = modes;
   write_calibration_outputs(o.out_dir, report, m.result, measured);
   std::fputs((o.json_out ? report.dump(2) + "\n" : calibration_text(report)).c_str(), stdout);
@@ -287,7 +304,8 @@ void add_calibrate_command(CLI::App& app) {
       "simulated once with its flow recorded, the liquid replayed over it for each candidate "
       "kappa and sampled as the lab sampled (Sec. 4.1). Writes DIR/calibration.json (for verify "
       "and design --calibration), calibration.svg and calibration.csv.");
-  cmd->add_option("LAB.json", o->input_file, "the lab case the measurements are of")->type_name("FILE");
+  cmd->add_option("LAB.json", o->input_file, "the lab case the measurements are of")
+      ->type_name("FILE");
   cmd->add_option("--measured", o->measured_file,
                   "CSV of samples (time_s|time_min|time_h, position, water_content_dry_basis or "
                   "_wet_basis [, experiment]) or of RSD (time, rsd, rsd_std [, experiments])")
@@ -299,15 +317,19 @@ void add_calibrate_command(CLI::App& app) {
             kappa_limits);
   number_in(cmd->add_option("--kappa-max", o->kappa_max, "largest kappa tried (default 0.3)"),
             kappa_limits);
-  whole_in(cmd->add_option("--kappa-points", o->kappa_points,
-                           "kappas tried, log-spaced (default 11)"), 3, 101);
+  whole_in(
+      cmd->add_option("--kappa-points", o->kappa_points, "kappas tried, log-spaced (default 11)"),
+      3, 101);
   whole_in(cmd->add_option("--refine", o->refine_rounds,
-                           "rounds that add kappas beside the best one so far (default 4)"), 0, 20);
+                           "rounds that add kappas beside the best one so far (default 4)"),
+           0, 20);
   whole_in(cmd->add_option("--fillings", o->fillings,
                            "recorded flows, each its own filling (default 4: the mechanics give "
-                           "most of a run's spread, and its correlation between times)"), 1, 100);
+                           "most of a run's spread, and its correlation between times)"),
+           1, 100);
   whole_in(cmd->add_option("--droplet-seeds", o->droplet_seeds,
-                           "replays per kappa and filling, each with its own droplets (default 1)"), 1, 100);
+                           "replays per kappa and filling, each with its own droplets (default 1)"),
+           1, 100);
   whole_in(cmd->add_option("--instants", o->instants,
                            "sampler readings 0.2 rev apart around each measured time (default 1)"),
            1, 50);
@@ -326,7 +348,8 @@ void add_calibrate_command(CLI::App& app) {
                             "kappa (no fit)"),
             kappa_limits);
   whole_in(cmd->add_option("--experiments", o->experiments,
-                           "synthetic experiments, each its own filling and droplets (default 3)"), 1, 100);
+                           "synthetic experiments, each its own filling and droplets (default 3)"),
+           1, 100);
   number_in(cmd->add_option("--noise", o->noise,
                             "synthetic relative noise on each water content (default 0)"),
             noise_limits);

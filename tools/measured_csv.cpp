@@ -38,8 +38,8 @@ bool is_decimal(const std::string& text) {
 }
 
 // Seconds per unit of each accepted time column.
-const std::map<std::string, double> time_columns = {{"time_s", 1.0}, {"time_min", 60.0},
-                                                    {"time_h", 3600.0}};
+const std::map<std::string, double> time_columns = {
+    {"time_s", 1.0}, {"time_min", 60.0}, {"time_h", 3600.0}};
 const std::set<std::string> sample_columns = {"position", "water_content_dry_basis",
                                               "water_content_wet_basis", "experiment"};
 const std::set<std::string> rsd_columns = {"rsd", "rsd_std", "experiments"};
@@ -93,10 +93,10 @@ void points_from_samples(const std::vector<Sample>& rows, const std::string& fil
     std::vector<double> rsds;
     int samples = 0;
     for (const auto& [name, contents] : experiments) {
-      const std::string where = file + ": time " + seconds_text(time) +
-                                (name.empty() ? "" : ", experiment \"" + input_excerpt(name, 40) + "\"");
-      if (contents.size() < 2)
-        throw InputError(where + ": 1 sample; an RSD needs at least 2");
+      const std::string where =
+          file + ": time " + seconds_text(time) +
+          (name.empty() ? "" : ", experiment \"" + input_excerpt(name, 40) + "\"");
+      if (contents.size() < 2) throw InputError(where + ": 1 sample; an RSD needs at least 2");
       double sum = 0;
       for (double c : contents) sum += c;
       if (!(sum > 0.0)) throw InputError(where + ": every content is 0; an RSD needs a mean > 0");
@@ -114,8 +114,9 @@ void points_from_samples(const std::vector<Sample>& rows, const std::string& fil
       p.sigma = mo.standard_deviation / std::sqrt(static_cast<double>(rsds.size()));
     }
     if (!(p.sigma > 0.0))
-      throw InputError(file + ": time " + seconds_text(time) +
-                       ": the samples are all equal, so their RSD has no uncertainty to weigh it by");
+      throw InputError(
+          file + ": time " + seconds_text(time) +
+          ": the samples are all equal, so their RSD has no uncertainty to weigh it by");
     m.points.push_back(p);
     m.samples.push_back(samples);
     m.experiments.push_back(static_cast<int>(rsds.size()));
@@ -128,7 +129,8 @@ void read_header(const std::vector<std::string>& f, Reader& r, Measurements& m) 
   for (std::size_t i = 0; i < f.size(); ++i) {
     const std::string& name = f[i];
     if (!time_columns.count(name) && !sample_columns.count(name) && !rsd_columns.count(name))
-      r.fail("unknown column \"" + input_excerpt(name, 40) + "\" (expected time_s, time_min or "
+      r.fail("unknown column \"" + input_excerpt(name, 40) +
+             "\" (expected time_s, time_min or "
              "time_h with position and water_content_dry_basis or water_content_wet_basis "
              "[, experiment], or with rsd and rsd_std [, experiments])");
     if (!r.column.emplace(name, i).second) r.fail("column " + name + " appears twice");
@@ -189,7 +191,8 @@ Sample read_sample_row(const std::vector<std::string>& f, double time_s, const R
   }
   double c = r.number(f, m.content_column);
   if (m.content_column == "water_content_wet_basis") {
-    if (!(c < 1.0)) r.fail_at(m.content_column, f[r.column.at(m.content_column)], "must be below 1");
+    if (!(c < 1.0))
+      r.fail_at(m.content_column, f[r.column.at(m.content_column)], "must be below 1");
     c = c / (1.0 - c);
   }
   return {time_s, r.has("experiment") ? f[r.column.at("experiment")] : "", c};
@@ -238,8 +241,10 @@ Measurements parse_measurements(const std::string& text, const std::string& file
     if (++m.rows > max_measurement_rows)
       r.fail("more than " + std::to_string(max_measurement_rows) + " rows");
     const double time_s = r.number(f, m.time_column) * time_columns.at(m.time_column);
-    if (m.layout == Measurements::Layout::rsd) read_rsd_row(f, time_s, r, rsd_times, m);
-    else samples.push_back(read_sample_row(f, time_s, r, m));
+    if (m.layout == Measurements::Layout::rsd)
+      read_rsd_row(f, time_s, r, rsd_times, m);
+    else
+      samples.push_back(read_sample_row(f, time_s, r, m));
   }
   if (header) throw InputError(file + ": no header line (the file holds no table)");
   if (m.layout == Measurements::Layout::samples) points_from_samples(samples, file, m);

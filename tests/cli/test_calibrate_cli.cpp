@@ -2,8 +2,9 @@
 // of twenty revolutions): measurements synthesised at a known kappa over the fit's own recorded
 // flows (--flows fit: the fit checked where the model is right), recovered within the fit's
 // interval; noise widens it; data that cannot tell kappa are said so; verify and design take the
-// result. How the fit fares on flows of their own is measured in the README (calibrate). ctest runs each TEST_CASE in its own process, so the
-// synthetic data and the fits are made once, in one TEST_CASE with a SECTION per check.
+// result. How the fit fares on flows of their own is measured in the README (calibrate). ctest runs
+// each TEST_CASE in its own process, so the synthetic data and the fits are made once, in one
+// TEST_CASE with a SECTION per check.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -26,7 +27,7 @@ using namespace scaleup::testing::cli;
 using Catch::Matchers::Contains;
 
 const std::string lab = std::string(SCALEUP_DATA_DIR) + "/tiny_calibrate_lab.json";
-const std::vector<std::string> tiny = {"--diameter-ratio", "16", "--settle", "0.3 s",
+const std::vector<std::string> tiny = {"--diameter-ratio",     "16", "--settle", "0.3 s",
                                        "--slice-width-factor", "3"};
 // Two fillings and a coarser profile keep the sanitized run near a minute (replays are 90 % of
 // the test's time there); with the data on the fit's flows, two fillings suffice.
@@ -51,7 +52,8 @@ std::string name_of(double kappa) {
   return b;
 }
 
-json calibrate(const Fixture& f, const fs::path& measured, const std::vector<std::string>& more = {}) {
+json calibrate(const Fixture& f, const fs::path& measured,
+               const std::vector<std::string>& more = {}) {
   const Run r = run_scaleup(with(with(with({"calibrate", lab, "--measured", measured.string(),
                                             "--out", f.dir.string(), "--json"},
                                            tiny),
@@ -70,10 +72,10 @@ const Fixture& fixture() {
     Fixture x;
     x.dir = fresh("calibrate_cli", "synthetic");
     for (double kappa : truths) {
-      const Run r = run_scaleup(with({"calibrate", lab, "--out", x.dir.string(), "--synthesize",
-                                      name_of(kappa), "--sample-every", "1 rev", "--flows", "fit",
-                                      "--experiments", "3", "--noise", "0.02"},
-                                     tiny));
+      const Run r = run_scaleup(with(
+          {"calibrate", lab, "--out", x.dir.string(), "--synthesize", name_of(kappa),
+           "--sample-every", "1 rev", "--flows", "fit", "--experiments", "3", "--noise", "0.02"},
+          tiny));
       INFO(r.err);
       REQUIRE(r.exit_code == 0);
       fs::copy_file(x.dir / "synthetic_samples.csv", x.dir / ("samples_" + name_of(kappa) + ".csv"),
@@ -151,9 +153,9 @@ TEST_CASE("calibrate: synthetic data recovered, noise, a flat case, verify and d
     CHECK(flat["kappa"].is_null());
     CHECK(flat["applies"].is_null());
     CHECK_THAT(flat["finding"].get<std::string>(), Contains("cannot tell kappa"));
-    const Run r = run_scaleup({"verify", std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json",
-                               "--scale", "2", "--dry-run", "--calibration",
-                               (f.dir / "calibration.json").string()});
+    const Run r =
+        run_scaleup({"verify", std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json", "--scale",
+                     "2", "--dry-run", "--calibration", (f.dir / "calibration.json").string()});
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK_THAT(r.err, Contains("applies") && Contains("could not tell kappa"));
@@ -178,9 +180,10 @@ TEST_CASE("calibrate: synthetic data recovered, noise, a flat case, verify and d
   SECTION("verify and design take a calibration and record it") {
     const std::string file = (f.dir / "calibration_0.02.json").string();
     const double kappa = f.fit.at(0.02)["kappa"].get<double>();
-    const Run v = run_scaleup(with({"verify", std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json",
-                                    "--scale", "2", "--dry-run", "--calibration", file},
-                                   {"--diameter-ratio", "16"}));
+    const Run v =
+        run_scaleup(with({"verify", std::string(SCALEUP_DATA_DIR) + "/tiny_verify_lab.json",
+                          "--scale", "2", "--dry-run", "--calibration", file},
+                         {"--diameter-ratio", "16"}));
     INFO(v.err);
     REQUIRE(v.exit_code == 0);
     const json plan = json::parse(v.out);

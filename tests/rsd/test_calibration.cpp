@@ -12,7 +12,8 @@ namespace scaleup_rsd_calibration {
 using namespace scaleup::rsd;
 using Catch::Matchers::Contains;
 
-TEST_CASE("RSD standard error: McKay's approximation and a Monte Carlo of it", "[rsd][calibration]") {
+TEST_CASE("RSD standard error: McKay's approximation and a Monte Carlo of it",
+          "[rsd][calibration]") {
   // cv sqrt((1 + 2 cv^2) / (2 (n - 1))) by hand: cv 0.1, n 5 gives 0.1 sqrt(1.02 / 8).
   CHECK(rsd_standard_error(0.1, 5) == Approx(0.1 * std::sqrt(1.02 / 8.0)).epsilon(1e-12));
   CHECK(rsd_standard_error(0.0, 5) == 0.0);
@@ -45,9 +46,9 @@ TEST_CASE("RSD misfit: weighted squares, and with correlated errors", "[rsd][cal
   CHECK_THROWS_AS(rsd_misfit(measured, std::vector<RsdPoint>{{60, 0.4, 0.01}}), DataError);
   CHECK_THROWS_WITH(rsd_misfit(measured, std::vector<RsdPoint>{{60, 0.4, 0}, {121, 0.3, 0}}),
                     Contains("121"));
-  CHECK_THROWS_WITH(rsd_misfit(std::vector<RsdPoint>{{60, 0.4, 0}},
-                               std::vector<RsdPoint>{{60, 0.4, 0}}),
-                    Contains("no uncertainty"));
+  CHECK_THROWS_WITH(
+      rsd_misfit(std::vector<RsdPoint>{{60, 0.4, 0}}, std::vector<RsdPoint>{{60, 0.4, 0}}),
+      Contains("no uncertainty"));
 }
 
 TEST_CASE("Shrunk correlation of replicate curves", "[rsd][calibration]") {
@@ -94,14 +95,16 @@ TEST_CASE("Profile fit: minimum and 95 % interval of a parabola in log10 p", "[r
   CHECK_THAT(f.finding, Contains("kappa = 0.01") && Contains("95 % interval"));
 }
 
-TEST_CASE("Profile fit: a poor fit widens the interval by its Birge ratio and F quantile", "[rsd][calibration]") {
+TEST_CASE("Profile fit: a poor fit widens the interval by its Birge ratio and F quantile",
+          "[rsd][calibration]") {
   const std::vector<double> p = log_grid(1e-3, 0.3, 41);
   // chi^2_min 44 for 11 degrees of freedom: s^2 = 4, and the threshold 4 F(1, 11; 0.95) above the
   // minimum, F = 4.844 (tables of the F distribution): half-width 0.1 sqrt(4 x 4.844).
   const ProfileFit f = profile_fit(p, parabola(p, 0.01, 0.1, 44.0), 12, "kappa");
   CHECK(f.reduced_chi2 == Approx(4.0).epsilon(0.01));
   CHECK(f.threshold - f.chi2_min == Approx(4 * 4.844).epsilon(0.01));
-  CHECK(std::log10(f.high) - std::log10(f.best) == Approx(0.1 * std::sqrt(4 * 4.844)).epsilon(0.03));
+  CHECK(std::log10(f.high) - std::log10(f.best) ==
+        Approx(0.1 * std::sqrt(4 * 4.844)).epsilon(0.03));
   // Four points, three degrees of freedom: F(1, 3; 0.95) = 10.13.
   const ProfileFit few = profile_fit(p, parabola(p, 0.01, 0.1, 12.0), 4, "kappa");
   CHECK(few.threshold - few.chi2_min == Approx(4 * 10.13).epsilon(0.01));
@@ -117,7 +120,8 @@ TEST_CASE("Profile fit: a flat profile cannot tell, a one-sided one gives a boun
   CHECK_THAT(flat.finding, Contains("cannot tell kappa"));
   // Rising only above 0.03: every smaller kappa fits as well.
   std::vector<double> rising;
-  for (double x : p) rising.push_back(x < 0.03 ? 1.0 : 1.0 + std::pow(std::log10(x / 0.03) / 0.1, 2));
+  for (double x : p)
+    rising.push_back(x < 0.03 ? 1.0 : 1.0 + std::pow(std::log10(x / 0.03) / 0.1, 2));
   const ProfileFit bound = profile_fit(p, rising, 8, "kappa");
   CHECK(bound.identifiable);
   CHECK(bound.low_open);
@@ -128,12 +132,15 @@ TEST_CASE("Profile fit: a flat profile cannot tell, a one-sided one gives a boun
 TEST_CASE("Profile fit refuses what it cannot use", "[rsd][calibration]") {
   CHECK_THROWS_AS(profile_fit(std::vector<double>{0.01, 0.02}, std::vector<double>{1, 2}, 5, "k"),
                   DataError);
-  CHECK_THROWS_AS(profile_fit(std::vector<double>{0.01, 0.02, 0.02}, std::vector<double>{1, 2, 3}, 5, "k"),
-                  DataError);
-  CHECK_THROWS_AS(profile_fit(std::vector<double>{0.01, 0.02, 0.03}, std::vector<double>{1, NAN, 3}, 5, "k"),
-                  DataError);
-  CHECK_THROWS_AS(profile_fit(std::vector<double>{0.01, 0.02, 0.03}, std::vector<double>{1, 2, 3}, 1, "k"),
-                  DataError);
+  CHECK_THROWS_AS(
+      profile_fit(std::vector<double>{0.01, 0.02, 0.02}, std::vector<double>{1, 2, 3}, 5, "k"),
+      DataError);
+  CHECK_THROWS_AS(
+      profile_fit(std::vector<double>{0.01, 0.02, 0.03}, std::vector<double>{1, NAN, 3}, 5, "k"),
+      DataError);
+  CHECK_THROWS_AS(
+      profile_fit(std::vector<double>{0.01, 0.02, 0.03}, std::vector<double>{1, 2, 3}, 1, "k"),
+      DataError);
 }
 
 }  // namespace scaleup_rsd_calibration

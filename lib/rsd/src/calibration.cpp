@@ -36,9 +36,8 @@ double rsd_misfit(std::span<const RsdPoint> measured, std::span<const RsdPoint> 
       if (!std::isfinite(x))
         detail::fail("RSD misfit: point " + std::to_string(k) + " holds a non-finite number");
     if (std::abs(m.time_s - s.time_s) > 1e-9 * std::max(1.0, std::abs(m.time_s)))
-      detail::fail("RSD misfit: point " + std::to_string(k) + " is at " +
-                   detail::number(m.time_s) + " s measured but " + detail::number(s.time_s) +
-                   " s simulated");
+      detail::fail("RSD misfit: point " + std::to_string(k) + " is at " + detail::number(m.time_s) +
+                   " s measured but " + detail::number(s.time_s) + " s simulated");
     const double variance = m.sigma * m.sigma + s.sigma * s.sigma;
     if (!(variance > 0.0))
       detail::fail("RSD misfit: point " + std::to_string(k) + " at " + detail::number(m.time_s) +
@@ -79,8 +78,7 @@ double rsd_misfit(std::span<const RsdPoint> measured, std::span<const RsdPoint> 
   gsl_set_error_handler(previous);
   gsl_vector_free(d);
   gsl_matrix_free(c);
-  if (status != GSL_SUCCESS)
-    detail::fail("RSD misfit: the correlation is not positive definite");
+  if (status != GSL_SUCCESS) detail::fail("RSD misfit: the correlation is not positive definite");
   return chi2;
 }
 
@@ -108,7 +106,9 @@ std::vector<double> shrunk_correlation(const std::vector<std::vector<double>>& r
   for (std::size_t i = 0; i < n; ++i) sd[i] = std::sqrt(out[i * n + i]);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
-      const double rho = i == j ? 1.0 : sd[i] > 0 && sd[j] > 0 ? out[i * n + j] / (sd[i] * sd[j]) : 0.0;
+      const double rho = i == j                   ? 1.0
+                         : sd[i] > 0 && sd[j] > 0 ? out[i * n + j] / (sd[i] * sd[j])
+                                                  : 0.0;
       out[i * n + j] = i == j ? 1.0 : (1.0 - lambda) * std::clamp(rho, -1.0, 1.0);
     }
   return out;
@@ -144,7 +144,8 @@ std::string finding_for(const ProfileFit& f, const std::string& name) {
            detail::number(f.threshold - f.chi2_min) + " of its minimum from " + lo + " to " + hi +
            ", the whole range searched";
   if (f.low_open) return name + " <= " + hi + " (95 %); the data cannot tell values below it apart";
-  if (f.high_open) return name + " >= " + lo + " (95 %); the data cannot tell values above it apart";
+  if (f.high_open)
+    return name + " >= " + lo + " (95 %); the data cannot tell values above it apart";
   return name + " = " + detail::number(f.best) + ", 95 % interval " + lo + " to " + hi;
 }
 
@@ -165,7 +166,8 @@ ProfileFit profile_fit(std::span<const double> parameter, std::span<const double
   std::size_t at_min = 0;
   for (int k = 0; k <= fine; ++k) {
     // Clamped: a + (b - a) can round past b, where GSL's evaluation would abort.
-    fx[k] = k == fine ? x.back() : std::min(x.back(), x.front() + (x.back() - x.front()) * k / fine);
+    fx[k] =
+        k == fine ? x.back() : std::min(x.back(), x.front() + (x.back() - x.front()) * k / fine);
     fy[k] = std::max(0.0, gsl_interp_eval(spline.get(), x.data(), chi2.data(), fx[k], accel.get()));
     if (fy[k] < fy[at_min]) at_min = static_cast<std::size_t>(k);
   }
@@ -176,8 +178,8 @@ ProfileFit profile_fit(std::span<const double> parameter, std::span<const double
   // The spline has a flat tangent at every node that is a local minimum, so its own minimum sits
   // on a node: the vertex of the parabola through the lowest node and its neighbours places it
   // between them instead.
-  const std::size_t node = static_cast<std::size_t>(
-      std::min_element(chi2.begin(), chi2.end()) - chi2.begin());
+  const std::size_t node =
+      static_cast<std::size_t>(std::min_element(chi2.begin(), chi2.end()) - chi2.begin());
   if (node > 0 && node + 1 < n) {
     const double x0 = x[node - 1], x1 = x[node], x2 = x[node + 1];
     const double y0 = chi2[node - 1], y1 = chi2[node], y2 = chi2[node + 1];
@@ -193,10 +195,11 @@ ProfileFit profile_fit(std::span<const double> parameter, std::span<const double
   f.reduced_chi2 = f.chi2_min / static_cast<double>(f.degrees_of_freedom);
   // chi^2_1 at 95 % when the errors are as stated; when the fit says they are larger, their scale
   // is estimated from n - 1 residuals and the quantile is F(1, n - 1)'s, which is wider with few.
-  f.threshold = f.reduced_chi2 > 1.0
-                    ? f.chi2_min + gsl_cdf_fdist_Pinv(0.95, 1.0, static_cast<double>(f.degrees_of_freedom)) *
-                                       f.reduced_chi2
-                    : f.chi2_min + 3.841;
+  f.threshold =
+      f.reduced_chi2 > 1.0
+          ? f.chi2_min + gsl_cdf_fdist_Pinv(0.95, 1.0, static_cast<double>(f.degrees_of_freedom)) *
+                             f.reduced_chi2
+          : f.chi2_min + 3.841;
   // Walk out from the minimum to where the spline crosses the threshold, linear between points.
   const auto crossing = [&](std::size_t inside, std::size_t outside) {
     const double t = (f.threshold - fy[inside]) / (fy[outside] - fy[inside]);
