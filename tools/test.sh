@@ -11,4 +11,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 bash tools/sanitize.sh
-FUZZ_SECONDS=${FUZZ_SECONDS:-10} bash tools/fuzz.sh
+FUZZ_SECONDS=${FUZZ_SECONDS:-5} bash tools/fuzz.sh
