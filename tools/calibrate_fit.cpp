@@ -1,4 +1,5 @@
 #include "calibrate_fit.hpp"
+#include "liquid_sampling.hpp"
 
 #include "scaleup/scaling.hpp"
 
@@ -35,11 +36,6 @@ void run_on_cores(std::size_t count, int cores, const std::function<void(std::si
     if (e) std::rethrow_exception(e);
 }
 
-std::optional<double> sample_rsd(const std::vector<double>& contents) {
-  if (contents.size() < 2) return std::nullopt;
-  if (!(std::accumulate(contents.begin(), contents.end(), 0.0) > 0.0)) return std::nullopt;
-  return rsd::relative_standard_deviation(contents);
-}
 
 namespace {
 
@@ -75,34 +71,47 @@ std::vector<std::optional<double>> replay_rsd(const Recording& rec, double kappa
   std::vector<std::optional<double>> out;
   for (double t : times) {
     const auto at = std::lower_bound(order.begin(), order.end(), t) - order.begin();
-    out.push_back(sample_rsd(contents[static_cast<std::size_t>(at)]));
+    out.push_back(sampled_rsd(contents[static_cast<std::size_t>(at)]));
   }
   return out;
 }
 
-// The model point at measured time k from rsd[run][k * instants + i], run = filling * seeds +
-// seed: each filling's mean over its droplet seeds and instants, then the mean over fillings with
-// their spread over sqrt(fillings) as its uncertainty (with one filling, that of its seeds, or of
-// its instants with one seed).
+// rsd[run][k * instants + i], run = filling * seeds + seed: the mean over its instants of each
+// of filling f's seeds at measured time k (a seed with no reading there is left out); `all`, when
+// given, gets every reading.
+std::vector<double> seed_means_at(const std::vector<std::vector<std::optional<double>>>& rsd_by_run,
+                                  std::size_t f, std::size_t seeds, std::size_t k, int instants,
+                                  std::vector<double>* all = nullptr) {
+  std::vector<double> means;
+  for (std::size_t d = 0; d < seeds; ++d) {
+    std::vector<double> run;
+    for (int i = 0; i < instants; ++i)
+      if (const auto& r = rsd_by_run[f * seeds + d][k * static_cast<std::size_t>(instants) + i])
+        run.push_back(*r);
+    if (run.empty()) continue;
+    means.push_back(std::accumulate(run.begin(), run.end(), 0.0) / run.size());
+    if (all) all->insert(all->end(), run.begin(), run.end());
+  }
+  return means;
+}
+
+double mean_of(const std::vector<double>& x) {
+  return std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+}
+
+// The model point at measured time k: each filling's mean over its droplet seeds and instants,
+// then the mean over fillings with their spread over sqrt(fillings) as its uncertainty (with one
+// filling, that of its seeds, or of its instants with one seed).
 rsd::RsdPoint model_point(const Measurements& m, std::size_t k, const FitSettings& s,
                           std::size_t fillings,
                           const std::vector<std::vector<std::optional<double>>>& rsd_by_run) {
   const std::size_t seeds = rsd_by_run.size() / fillings;
   std::vector<double> filling_means, seed_means, all;
   for (std::size_t f = 0; f < fillings; ++f) {
-    std::vector<double> mine;
-    for (std::size_t d = 0; d < seeds; ++d) {
-      std::vector<double> run;
-      for (int i = 0; i < s.instants; ++i)
-        if (const auto& r = rsd_by_run[f * seeds + d][k * static_cast<std::size_t>(s.instants) + i])
-          run.push_back(*r);
-      if (run.empty()) continue;
-      seed_means.push_back(std::accumulate(run.begin(), run.end(), 0.0) / run.size());
-      mine.push_back(seed_means.back());
-      all.insert(all.end(), run.begin(), run.end());
-    }
-    if (!mine.empty())
-      filling_means.push_back(std::accumulate(mine.begin(), mine.end(), 0.0) / mine.size());
+    const std::vector<double> mine = seed_means_at(rsd_by_run, f, seeds, k, s.instants, &all);
+    if (mine.empty()) continue;
+    seed_means.insert(seed_means.end(), mine.begin(), mine.end());
+    filling_means.push_back(mean_of(mine));
   }
   const double t = m.points[k].time_s;
   if (filling_means.empty())
@@ -111,7 +120,7 @@ rsd::RsdPoint model_point(const Measurements& m, std::size_t k, const FitSetting
                      "early: no liquid has reached the sampled surface in the simulation yet");
   rsd::RsdPoint p;
   p.time_s = t;
-  p.rsd = std::accumulate(filling_means.begin(), filling_means.end(), 0.0) / filling_means.size();
+  p.rsd = mean_of(filling_means);
   const std::vector<double>& spread = filling_means.size() >= 2 ? filling_means
                                       : seed_means.size() >= 2  ? seed_means
                                                                 : all;
@@ -121,7 +130,7 @@ rsd::RsdPoint model_point(const Measurements& m, std::size_t k, const FitSetting
   return p;
 }
 
-// Each filling's mean over its seeds and instants at every measured time: the curves whose
+// Each filling's mean at every measured time, as model_point takes it: the curves whose
 // correlation between times the misfit needs. Empty when a filling misses a time.
 std::vector<std::vector<double>> filling_curves(
     const Measurements& m, const FitSettings& s, std::size_t fillings,
@@ -130,15 +139,9 @@ std::vector<std::vector<double>> filling_curves(
   std::vector<std::vector<double>> out(fillings);
   for (std::size_t f = 0; f < fillings; ++f)
     for (std::size_t k = 0; k < m.points.size(); ++k) {
-      double sum = 0;
-      int count = 0;
-      for (std::size_t d = 0; d < seeds; ++d)
-        for (int i = 0; i < s.instants; ++i)
-          if (const auto& r =
-                  rsd_by_run[f * seeds + d][k * static_cast<std::size_t>(s.instants) + i])
-            sum += *r, ++count;
-      if (count == 0) return {};
-      out[f].push_back(sum / count);
+      const std::vector<double> mine = seed_means_at(rsd_by_run, f, seeds, k, s.instants);
+      if (mine.empty()) return {};
+      out[f].push_back(mean_of(mine));
     }
   return out;
 }

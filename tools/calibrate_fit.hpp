@@ -64,8 +64,6 @@ std::vector<CurveAt> curves_at(const std::vector<Recording>& recordings,
                                const std::vector<double>& kappas,
                                const std::vector<double>& grid_s);
 
-// The sampler's RSD of one instant's contents; nullopt before liquid reached the samples.
-std::optional<double> sample_rsd(const std::vector<double>& contents);
 
 // Runs jobs 0..count-1 on up to `cores` threads; rethrows the first job's error.
 void run_on_cores(std::size_t count, int cores, const std::function<void(std::size_t)>& job);

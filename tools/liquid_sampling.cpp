@@ -6,6 +6,13 @@
 
 namespace scaleup::cli {
 
+std::optional<double> sampled_rsd(const std::vector<double>& contents) {
+  if (contents.size() < 2) return std::nullopt;
+  const double sum = std::accumulate(contents.begin(), contents.end(), 0.0);
+  if (!(sum > 0.0)) return std::nullopt;  // nothing has landed here yet
+  return rsd::relative_standard_deviation(contents);
+}
+
 LiquidSeries start_liquid_series(const dem::Scene& scene) {
   LiquidSeries series;
   const dem::Sampling& sm = scene.sampling;
@@ -16,12 +23,6 @@ LiquidSeries start_liquid_series(const dem::Scene& scene) {
 }
 
 namespace {
-std::optional<double> rsd_of(const std::vector<double>& contents) {
-  if (contents.size() < 2) return std::nullopt;
-  const double sum = std::accumulate(contents.begin(), contents.end(), 0.0);
-  if (!(sum > 0.0)) return std::nullopt;  // nothing has landed here yet
-  return rsd::relative_standard_deviation(contents);
-}
 
 void append(rsd::Curve& curve, const LiquidRow& row, const std::optional<double>& value) {
   // Curves need strictly increasing abscissae; a second sample at the same instant is dropped.
@@ -37,10 +38,10 @@ void sample_liquid(LiquidSeries& series, const dem::Simulation& sim, bool force_
   LiquidRow row{};
   row.time_s = sim.time_s();
   row.revolutions = sim.revolutions();
-  row.rsd_all = rsd_of(dem::water_contents(sim, dem::SamplingMode::all));
-  row.rsd_axial_bins = rsd_of(dem::water_contents(sim, dem::SamplingMode::axial_bins));
+  row.rsd_all = sampled_rsd(dem::water_contents(sim, dem::SamplingMode::all));
+  row.rsd_axial_bins = sampled_rsd(dem::water_contents(sim, dem::SamplingMode::axial_bins));
   if (force_experiment || sim.rotation_time_s() >= series.next_experiment_s) {
-    row.rsd_experiment = rsd_of(dem::water_contents(sim, dem::SamplingMode::experiment));
+    row.rsd_experiment = sampled_rsd(dem::water_contents(sim, dem::SamplingMode::experiment));
     while (series.next_experiment_s <= sim.rotation_time_s())
       series.next_experiment_s += series.experiment_every_s;
   }

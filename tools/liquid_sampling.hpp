@@ -27,6 +27,10 @@ struct LiquidSeries {
   double next_experiment_s = 0.0;          // rotation time of the next experiment sample
 };
 
+// The RSD of one sampling's contents (Eq. 11); nullopt with fewer than 2 values or before any
+// liquid has landed on them (an RSD needs a positive mean).
+std::optional<double> sampled_rsd(const std::vector<double>& contents);
+
 // Sets the experiment sampling interval from the scene (sampling.every, default 5 min).
 LiquidSeries start_liquid_series(const dem::Scene& scene);
 
