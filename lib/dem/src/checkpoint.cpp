@@ -8,7 +8,6 @@
 
 #include "scaleup/scaling.hpp"
 
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
@@ -260,21 +259,7 @@ void Simulation::save_checkpoint(const std::string& path) const {
   write_random_state(w, payload, s.spray_rng);
   if (s.replay) write_random_state(w, payload, s.replay->recast_rng);
 
-  const std::string header = checkpoint_header_bytes(payload);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(header.data(), static_cast<std::streamsize>(header.size()));
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": cannot write the checkpoint (disk full?)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move the checkpoint into place");
-  }
+  write_file_atomically(path, checkpoint_header_bytes(payload) + payload);
 }
 
 Simulation Simulation::load_checkpoint(const Scene& scene, const std::string& path) {

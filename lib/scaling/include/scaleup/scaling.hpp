@@ -113,6 +113,11 @@ std::string read_input_file(const std::string& path);
 // a top-level value that is not an object, which no scaleup input is).
 nlohmann::json read_json_file(const std::string& path);
 
+// Writes `content` to `path` through `path.tmp.<pid>` and an atomic rename, so that a reader
+// never sees half a file; std::runtime_error naming the path when it cannot. Every file scaleup
+// writes (reports, checkpoints, snapshots) goes through it.
+void write_file_atomically(const std::string& path, std::string_view content);
+
 // A value shown in an error: strings quoted, numbers as written, containers by their size; never
 // more than a short excerpt.
 std::string show_value(const nlohmann::json& value);
