@@ -72,11 +72,12 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-# Upstream first: each library may only use the ones listed before it (scaling -> dem -> rsd is
-# not a chain: rsd knows nothing of DEM; the tools join them).
+# Upstream first: each library may only use the ones listed before it. scaling -> dem -> rsd is
+# not a chain: rsd knows nothing of DEM; lib/verify joins them, and the tools call it.
 add_subdirectory(lib/scaling)
 add_subdirectory(lib/dem)
 add_subdirectory(lib/rsd)
+add_subdirectory(lib/verify)
 add_subdirectory(tools)
 add_subdirectory(bench)
 

@@ -42,6 +42,7 @@ endif()
 set_source_files_properties(dem/test_pair_kernel.cpp dem/test_neighbours.cpp dem/test_chung_ooi.cpp
   PROPERTIES COMPILE_OPTIONS "${dem_options}")
 scaleup_test(rsd scaleup_rsd)
+scaleup_test(verify scaleup_verify)
 scaleup_test(cli scaleup_report nlohmann_json::nlohmann_json)
 
 # The fuzz targets' corpora replayed as tests (tests/fuzz/CMakeLists.txt).

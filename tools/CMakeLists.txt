@@ -1,7 +1,7 @@
 file(GLOB tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(scaleup ${tool_sources})
 target_include_directories(scaleup PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(scaleup PRIVATE scaleup_scaling scaleup_dem scaleup_rsd CLI11::CLI11
+target_link_libraries(scaleup PRIVATE scaleup_scaling scaleup_dem scaleup_rsd scaleup_verify CLI11::CLI11
                       nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 target_compile_definitions(scaleup PRIVATE SCALEUP_VERSION="${PROJECT_VERSION}")
 target_compile_options(scaleup PRIVATE ${scaleup_cold_code_options})

@@ -1,5 +1,5 @@
 #include "calibrate_fit.hpp"
-#include "liquid_sampling.hpp"
+#include "scaleup/verify.hpp"
 
 #include "scaleup/scaling.hpp"
 
@@ -13,6 +13,8 @@
 #include <thread>
 
 namespace scaleup::cli {
+
+using verify::sampled_rsd;
 
 void run_on_cores(std::size_t count, int cores, const std::function<void(std::size_t)>& job) {
   std::atomic<std::size_t> next{0};

@@ -1,15 +1,17 @@
 #include "calibrate_report.hpp"
 
 #include "output_files.hpp"
-#include "simulate_run.hpp"
+#include "scaleup/verify.hpp"
 #include "svg_plot.hpp"
-#include "verify_runs.hpp"
+#include "run_progress.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace scaleup::cli {
+
+using verify::require_finite;
 
 namespace {
 

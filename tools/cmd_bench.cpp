@@ -5,7 +5,7 @@
 #include "fidelity_bench.hpp"
 #include "option_checks.hpp"
 #include "output_files.hpp"
-#include "verify_runs.hpp"
+#include "run_progress.hpp"
 
 #include "scaleup/scaling.hpp"
 
@@ -18,6 +18,15 @@
 #include <thread>
 
 namespace scaleup::cli {
+
+using verify::Interval;
+using verify::RunInterrupted;
+using verify::RunResult;
+using verify::require_finite;
+using verify::RunJob;
+using verify::RunPlan;
+using verify::plan_runs;
+using verify::run_jobs;
 namespace {
 
 using nlohmann::json;
@@ -127,7 +136,8 @@ void run_bench(BenchOptions o) {
   install_stop_handlers();
   std::vector<RunResult> done;
   try {
-    done = run_jobs(sorted, plan, {1e9, false});
+    BatchProgress progress(sorted.size());
+    done = run_jobs(sorted, plan, {1e9, false, progress.progress()});
   } catch (const RunInterrupted&) {
     std::fprintf(stderr, "scaleup: bench stopped by a signal; nothing written\n");
     std::exit(130);

@@ -8,8 +8,8 @@
 #include "fidelity_options.hpp"
 #include "option_checks.hpp"
 #include "output_files.hpp"
-#include "simulate_run.hpp"
-#include "verify_runs.hpp"
+#include "scaleup/verify.hpp"
+#include "run_progress.hpp"
 
 #include "scaleup/scaling.hpp"
 
@@ -21,6 +21,8 @@
 #include <thread>
 
 namespace scaleup::cli {
+
+using verify::parse_interval;
 namespace {
 
 using nlohmann::json;

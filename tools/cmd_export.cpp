@@ -10,9 +10,11 @@
 #include "scaleup/dem.hpp"
 #include "scaleup/rolling_model_names.hpp"
 #include "scaleup/scaling.hpp"
-#include "simulate_run.hpp"
+#include "scaleup/verify.hpp"
 
 namespace scaleup::cli {
+
+using verify::parse_interval;
 namespace {
 
 struct ExportOptions {

@@ -3,7 +3,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "output_files.hpp"
-#include "simulate_run.hpp"
+#include "scaleup/verify.hpp"
 
 #include "scaleup/dem.hpp"
 #include "scaleup/scaling.hpp"
@@ -20,6 +20,16 @@
 #include <regex>
 
 namespace scaleup::cli {
+
+using verify::parse_interval;
+using verify::RunProgress;
+using verify::RunOptions;
+using verify::RunResult;
+using verify::run_scene;
+using verify::timeseries_csv;
+using verify::planned_steps;
+using verify::require_finite;
+using verify::liquid_csv;
 namespace {
 
 struct SimulateOptions {

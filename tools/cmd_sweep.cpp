@@ -8,7 +8,7 @@
 #include "scaleup/dem.hpp"
 #include "svg_plot.hpp"
 #include "verify_report.hpp"
-#include "verify_runs.hpp"
+#include "run_progress.hpp"
 
 #include "scaleup/rsd.hpp"
 #include "scaleup/scaling.hpp"
@@ -20,6 +20,16 @@
 #include <thread>
 
 namespace scaleup::cli {
+
+using verify::Interval;
+using verify::RunInterrupted;
+using verify::RunResult;
+using verify::require_finite;
+using verify::RunJob;
+using verify::RunPlan;
+using verify::plan_runs;
+using verify::run_jobs;
+using verify::mean_and_spread;
 namespace {
 
 using nlohmann::json;
@@ -96,7 +106,8 @@ std::optional<std::vector<RunResult>> run_points(const std::vector<Point>& point
   make_directory(o.out_dir + "/checkpoints");
   install_stop_handlers();
   try {
-    return run_jobs(jobs, plan, {300.0, false});
+    BatchProgress progress(jobs.size());
+    return run_jobs(jobs, plan, {300.0, false, progress.progress()});
   } catch (const RunInterrupted&) {
     std::fprintf(stderr, "scaleup: sweep stopped by a signal\n");
     std::exit(130);

@@ -6,10 +6,10 @@
 #include "option_checks.hpp"
 #include "output_files.hpp"
 #include "scaleup/dem.hpp"
-#include "simulate_run_state.hpp"
+#include "scaleup/verify.hpp"
+#include "run_progress.hpp"
 #include "verdict_options.hpp"
 #include "verify_report.hpp"
-#include "verify_runs.hpp"
 
 #include "scaleup/scaling.hpp"
 
@@ -21,7 +21,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <thread>
 
 namespace scaleup::cli {
 namespace {
@@ -132,12 +131,6 @@ struct Scales {
   std::string mode;
 };
 
-// Droplet replicate d of the mechanics run with filling seed `seed`: its own stream, apart from
-// every other run's (the filling seeds of a verify are small consecutive numbers).
-std::uint64_t droplet_seed(std::uint64_t seed, int d) {
-  return seed * 1000003ULL + static_cast<std::uint64_t>(d) + 1;
-}
-
 Scales design_scales(const json& input, const VerifyOptions& o) {
   Scales s;
   if (input.is_object() && input.contains("lab") && input.contains("plant")) {
@@ -198,7 +191,7 @@ void run_verify(VerifyOptions o) {
       const std::string p = e.path().string();
       const std::size_t stem = p.size() - std::min(p.size(), suffix.size());
       if (stem > 0 && p.compare(stem, std::string::npos, suffix) == 0)
-        check_run_state(p.substr(0, stem));
+        verify::check_run_state(p.substr(0, stem));
     }
   } else {
     if (o.input_file.empty()) throw InputError("INPUT.json: missing (or give --resume DIR)");
@@ -222,66 +215,33 @@ void run_verify(VerifyOptions o) {
   const Scales sc = design_scales(lib_input, o);
   if (!o.dry_run && o.out_dir.empty()) throw InputError("--out: missing (the report directory)");
 
-  std::vector<ScaleRuns> scales(2);
-  std::vector<RunJob> jobs;
-  std::vector<int> scale_of_job;
-  std::vector<std::uint64_t> filling_seed_of_job;
-  // The mechanics runs first, then their droplet replicates, which start from their forks.
-  for (int i = 0; i < 2; ++i) {
-    ScaleRuns& s = scales[i];
-    s.name = i == 0 ? "lab" : "plant";
-    for (int k = 0; k < o.replicates; ++k) {
-      const std::uint64_t seed = static_cast<std::uint64_t>(o.seed) + k;
-      dem::DrumScene b = dem::scene_for_drum(i == 0 ? sc.lab : sc.plant, fidelity, dem_settings, seed);
-      const double every = b.scene.revolutions / fidelity.samples_per_run;
-      const std::string prefix = o.out_dir + "/checkpoints/" + s.name + "_seed" + std::to_string(seed);
-      RunJob job;
-      job.label = s.name + " seed " + std::to_string(seed);
-      job.scene = b.scene;
-      job.sample_every = {Interval::Unit::revolutions, every};
-      job.checkpoint_prefix = prefix;
-      if (o.droplet_replicates > 1) {
-        job.fork_path = prefix + "_fork";
-        job.recast_seed = droplet_seed(seed, 0);
-      }
-      jobs.push_back(job);
-      scale_of_job.push_back(i);
-      filling_seed_of_job.push_back(seed);
-      s.seeds.push_back(seed);
-      s.droplet_seeds.push_back(job.recast_seed);
-      if (k == 0) s.built = std::move(b);
-    }
-  }
-  const std::size_t mechanics_runs = jobs.size();
-  for (std::size_t base = 0; base < mechanics_runs; ++base)
-    for (int d = 1; d < o.droplet_replicates; ++d) {
-      RunJob job = jobs[base];
-      job.label += " droplets " + std::to_string(d);
-      job.checkpoint_prefix += "_droplets" + std::to_string(d);
-      job.fork_path.clear();
-      job.base_job = static_cast<int>(base);
-      const std::uint64_t filling_seed = filling_seed_of_job[base];
-      job.recast_seed = droplet_seed(filling_seed, d);
-      jobs.push_back(job);
-      scale_of_job.push_back(scale_of_job[base]);
-      ScaleRuns& s = scales[scale_of_job[base]];
-      s.seeds.push_back(filling_seed);
-      s.droplet_seeds.push_back(job.recast_seed);
-    }
-  const int cores = o.cores > 0 ? o.cores
-                                : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const RunPlan plan = plan_runs(jobs, cores);
-  json planned = {{"runs", jobs.size()},
+  verify::VerifyRequest request;
+  request.lab = sc.lab;
+  request.plant = sc.plant;
+  request.fidelity = fidelity;
+  request.model = dem_settings;
+  request.fillings = o.replicates;
+  request.droplet_seeds = o.droplet_replicates;
+  request.seed = static_cast<std::uint64_t>(o.seed);
+  request.verdict = o.verdict;
+  request.cores = o.cores;
+  if (!o.out_dir.empty()) request.work_dir = o.out_dir + "/checkpoints";
+  request.batch.checkpoint_every_wall_s = checkpoint_s;
+  request.batch.resume = resume;
+  verify::VerifyPlan vplan = verify::plan_verify(request);
+  const verify::RunPlan plan = vplan.runs;
+  const std::vector<verify::ScaleRuns>& planned_scales = vplan.scales;
+  json planned = {{"runs", vplan.jobs.size()},
                   {"workers", plan.workers},
                   {"threads_per_run", plan.threads_per_run},
                   {"planned_particle_steps", plan.planned_particle_steps},
                   {"eta_estimate_s", plan.eta_s},
-                  {"particles", {scales[0].built.description["particles"],
-                                 scales[1].built.description["particles"]}},
-                  {"run_revolutions", {scales[0].built.scene.revolutions,
-                                       scales[1].built.scene.revolutions}},
-                  {"time_step_s", {scales[0].built.description["time_step_s"],
-                                   scales[1].built.description["time_step_s"]}},
+                  {"particles", {planned_scales[0].built.description["particles"],
+                                 planned_scales[1].built.description["particles"]}},
+                  {"run_revolutions", {planned_scales[0].built.scene.revolutions,
+                                       planned_scales[1].built.scene.revolutions}},
+                  {"time_step_s", {planned_scales[0].built.description["time_step_s"],
+                                   planned_scales[1].built.description["time_step_s"]}},
                   {"fidelity", to_json(fidelity)},
                   {"calibration", calibration}};
   if (o.dry_run) {
@@ -292,8 +252,8 @@ void run_verify(VerifyOptions o) {
   make_directory(o.out_dir);
   std::fprintf(stderr, "scaleup verify: %zu runs (%d at a time, %d thread(s) each), %.3g "
                "particle-steps planned, about %s at %.0e particle-steps/s per core\n",
-               jobs.size(), plan.workers, plan.threads_per_run, plan.planned_particle_steps,
-               duration_text(plan.eta_s).c_str(), particle_steps_per_core_second);
+               vplan.jobs.size(), plan.workers, plan.threads_per_run, plan.planned_particle_steps,
+               duration_text(plan.eta_s).c_str(), verify::particle_steps_per_core_second);
   if (!resume) {
     remove_earlier_outputs(o.out_dir);
     make_directory(o.out_dir + "/checkpoints");
@@ -301,21 +261,20 @@ void run_verify(VerifyOptions o) {
                           json{{"options", options_json(o)}, {"input", input}}.dump(2) + "\n");
   }
   install_stop_handlers();
-  std::vector<RunResult> results;
+  verify::VerifyResult result;
   try {
-    results = run_jobs(jobs, plan, {checkpoint_s, resume});
-  } catch (const RunInterrupted& e) {
+    BatchProgress progress(vplan.jobs.size());
+    request.batch.progress = progress.progress();
+    result = verify::run_plan(std::move(vplan), request);
+  } catch (const verify::RunInterrupted& e) {
     std::fprintf(stderr, "scaleup: stopped by a signal; every run saved its state in %s/"
                  "checkpoints: continue with scaleup verify --resume %s\n",
                  o.out_dir.c_str(), o.out_dir.c_str());
     std::fflush(stdout);
     std::exit(130);
   }
-  // Each scale's runs in the order of its seeds lists (mechanics runs, then droplet replicates).
-  for (std::size_t j = 0; j < results.size(); ++j)
-    scales[scale_of_job[j]].runs.push_back(std::move(results[j]));
-
-  json report = analyse_scales(scales, o.verdict);
+  const std::vector<verify::ScaleRuns>& scales = result.scales;
+  json report = result.analysis.report;
   report["inputs"] = {{"input_file", o.input_file}, {"mode", sc.mode},
                       {"options", options_json(o)}, {"input", input}};
   report["design"] = sc.design;

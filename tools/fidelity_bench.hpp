@@ -3,7 +3,7 @@
 #pragma once
 
 #include "scaleup/dem.hpp"
-#include "simulate_run.hpp"
+#include "scaleup/verify.hpp"
 #include "svg_plot.hpp"
 
 #include "scaleup/rsd.hpp"

@@ -78,14 +78,17 @@ dem::Fidelity fidelity_from(const FidelityOptions& o) {
   if (o.shear_modulus_scale)
     f.shear_modulus_scale =
         checked("--shear-modulus-scale", *o.shear_modulus_scale, shear_scale_limits);
-  if (!o.replay.empty() && o.replay != "off") {
+  if (o.replay == "off") {
+    f.replay_revolutions.reset();
+  } else if (!o.replay.empty()) {
     const std::optional<double> k = plain_number(o.replay);
     if (!k)
       throw InputError("--replay = " + show_value(json(o.replay)) +
                        ": expected off or the revolutions to record, 0.5 to 50");
     f.replay_revolutions = checked("--replay", o.replay, *k, replay_limits);
   }
-  f.settle_max_s = option_value("--settle", o.settle, Dimension::time, 1.0, settle_limits);
+  if (!o.settle.empty())
+    f.settle_max_s = option_value("--settle", o.settle, Dimension::time, 1.0, settle_limits);
   return f;
 }
 

@@ -13,8 +13,8 @@
 namespace scaleup::cli {
 
 struct FidelityOptions {
-  // verify's default fidelity, chosen from bench/fidelity.json (README, "Fidelity").
-  std::string geometry = "slice", particle_diameter, settle = "1 s", replay = "1";
+  // Empty or unset: dem::Fidelity's default, which is verify's (README, "bench fidelity").
+  std::string geometry = "slice", particle_diameter, settle, replay;
   std::optional<double> slice_width_factor, diameter_ratio, extra_revolutions;
   std::optional<double> rayleigh_fraction, shear_modulus_scale;
 };

@@ -1,7 +1,7 @@
 // Resuming a run from its checkpoints (issue 15), through the real executable: a run killed in its
 // last revolution resumes to the report of the uninterrupted run, and a damaged checkpoint or
 // invocation.json is refused with one line naming the file and what is wrong (exit 2). `simulate`
-// keeps no checkpoints; `verify` runs the same run loop (tools/simulate_run.cpp) and is the
+// keeps no checkpoints; `verify` runs the same run loop (lib/verify/src/run_scene.cpp) and is the
 // command that resumes, so it is the one driven here.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

@@ -1,87 +1,28 @@
-#include "verify_runs.hpp"
+// Many independent runs over the cores: a queue of jobs, cores passed on as runs finish, droplet
+// replicates started from their base run's fork, and one stop for all.
+#include "scaleup/verify.hpp"
 
-#include "simulate_run_state.hpp"
-
-#include <unistd.h>
+#include "run_state.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
-#include <csignal>
-#include <cstdio>
 #include <exception>
 #include <memory>
-#include <mutex>
 #include <thread>
 
-namespace scaleup::cli {
+namespace scaleup::verify {
 
 namespace {
 
 std::atomic<bool> stop_flag{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
-
-extern "C" void on_stop_signal(int) { stop_flag.store(true); }
-
-// One line on a terminal's stderr for all runs together; nothing when stderr is a file or pipe.
-class BatchProgress {
- public:
-  explicit BatchProgress(std::size_t runs)
-      : enabled_(::isatty(STDERR_FILENO) == 1), fraction_(runs, 0.0), rate_(runs, 0.0),
-        start_(std::chrono::steady_clock::now()) {}
-  ~BatchProgress() {
-    if (shown_) std::fputs("\r\033[K", stderr);
-  }
-  void update(std::size_t job, const RunProgress& p) {
-    if (!enabled_) return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    fraction_[job] = p.target_revolutions > 0 ? std::min(1.0, p.revolutions / p.target_revolutions)
-                                              : 0.0;
-    const auto now = std::chrono::steady_clock::now();
-    if (shown_ && now - last_ < std::chrono::milliseconds(500)) return;
-    last_ = now;
-    shown_ = true;
-    double done = 0;
-    for (double x : fraction_) done += x;
-    done /= static_cast<double>(fraction_.size());
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    // Settling is not in the fraction, so the first estimate comes once rotation has begun.
-    const std::string eta = done > 0.01 ? duration_text(elapsed * (1 - done) / done) : "?";
-    std::fprintf(stderr, "\r\033[K%zu runs: %.1f %% done, %s elapsed, ETA %s",
-                 fraction_.size(), 100.0 * done, duration_text(elapsed).c_str(), eta.c_str());
-    std::fflush(stderr);
-  }
-
- private:
-  bool enabled_, shown_ = false;
-  std::vector<double> fraction_, rate_;
-  std::chrono::steady_clock::time_point start_, last_{};
-  std::mutex mutex_;
-};
+static_assert(std::atomic<bool>::is_always_lock_free, "a signal handler sets the stop flag");
 
 }  // namespace
 
-std::string duration_text(double s) {
-  char buffer[48];
-  if (s < 120)
-    std::snprintf(buffer, sizeof buffer, "%.0f s", s);
-  else if (s < 7200)
-    std::snprintf(buffer, sizeof buffer, "%.0f min %02.0f s", std::floor(s / 60), std::fmod(s, 60));
-  else if (s < 3 * 86400)
-    std::snprintf(buffer, sizeof buffer, "%.1f h", s / 3600);
-  else
-    std::snprintf(buffer, sizeof buffer, "%.1f days", s / 86400);
-  return buffer;
-}
-
-void install_stop_handlers() {
-  stop_flag.store(false);
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-}
-
-bool stop_requested() { return stop_flag.load(); }
+void request_stop() noexcept { stop_flag.store(true); }
+void clear_stop_request() noexcept { stop_flag.store(false); }
+bool stop_requested() noexcept { return stop_flag.load(); }
 
 RunPlan plan_runs(const std::vector<RunJob>& jobs, int cores) {
   RunPlan plan;
@@ -119,7 +60,6 @@ std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& 
   std::vector<std::exception_ptr> errors(jobs.size());
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
-  BatchProgress progress(jobs.size());
   // Side by side runs of unequal size (a lab slice and an eight times larger plant slice) would
   // leave cores idle once the small ones finish: the last runs take over their cores.
   std::atomic<int> threads_wanted{plan.threads_per_run};
@@ -153,7 +93,8 @@ std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& 
       run.checkpoint.resume = options.resume;
       // A failed run stops the others too, so that its error is not held back for hours.
       run.checkpoint.stop_requested = [&] { return stop_flag.load() || failed.load(); };
-      run.progress = [&progress, i](const RunProgress& p) { progress.update(i, p); };
+      if (options.progress)
+        run.progress = [&options, i](const RunProgress& p) { options.progress(i, p); };
       run.fork_path = jobs[i].fork_path;
       run.recast_seed = jobs[i].recast_seed;
       try {
@@ -190,4 +131,4 @@ std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& 
   return results;
 }
 
-}  // namespace scaleup::cli
+}  // namespace scaleup::verify

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <numeric>
 
-namespace scaleup::cli {
+namespace scaleup::verify {
 
 std::optional<double> sampled_rsd(const std::vector<double>& contents) {
   if (contents.size() < 2) return std::nullopt;
@@ -112,4 +112,4 @@ std::string liquid_csv(const LiquidSeries& series) {
   return out;
 }
 
-}  // namespace scaleup::cli
+}  // namespace scaleup::verify

@@ -4,8 +4,7 @@
 // the format and checksum are checked on the raw text before anything is parsed, so a damaged or
 // foreign file is refused with InputError naming it and never reaches the JSON parser; the state
 // is then read field by field with its type checked (issue 15).
-#include "output_files.hpp"
-#include "simulate_run_state.hpp"
+#include "run_state.hpp"
 
 #include "scaleup/scaling.hpp"
 
@@ -18,7 +17,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-namespace scaleup::cli {
+namespace scaleup::verify {
 
 namespace {
 
@@ -333,4 +332,4 @@ dem::Simulation load_run_state(const std::string& prefix, const dem::Scene& scen
   return sim;
 }
 
-}  // namespace scaleup::cli
+}  // namespace scaleup::verify

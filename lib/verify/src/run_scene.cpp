@@ -1,6 +1,7 @@
-// The run loop of `scaleup simulate` (see simulate_run.hpp for what it promises).
-#include "simulate_run.hpp"
-#include "simulate_run_state.hpp"
+// The run loop of one scene (scaleup/verify.hpp, "one run", says what it promises).
+#include "scaleup/verify.hpp"
+#include "liquid_sampling.hpp"
+#include "run_state.hpp"
 
 #include "scaleup/scaling.hpp"
 
@@ -13,7 +14,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace scaleup::cli {
+namespace scaleup::verify {
 
 namespace {
 
@@ -277,4 +278,4 @@ std::string timeseries_csv(const std::vector<TimeseriesRow>& rows) {
   return out;
 }
 
-}  // namespace scaleup::cli
+}  // namespace scaleup::verify

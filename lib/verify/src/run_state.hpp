@@ -2,13 +2,13 @@
 // beside the Simulation itself that the rest of the run depends on.
 #pragma once
 
-#include "simulate_run.hpp"
+#include "scaleup/verify.hpp"
 
 #include <climits>
 #include <cstdio>
 #include <string>
 
-namespace scaleup::cli {
+namespace scaleup::verify {
 
 struct LoopState {
   bool settled = false;
@@ -35,19 +35,15 @@ inline std::string short_number(double x) {
   return buffer;
 }
 
-// The summary, warnings and final checks of a run whose loop has ended (simulate_run_summary.cpp).
+// The summary, warnings and final checks of a run whose loop has ended (run_summary.cpp).
 RunResult finish_run(const dem::Scene& scene, const RunOptions& options, dem::Simulation& sim,
                      LoopState& state, double sample_s, double session_wall_s);
 
 // <prefix>.state.json names the <prefix>.<steps>.sim it belongs to, and is written after it, so a
-// stop between the two leaves the previous pair intact (simulate_run_checkpoint.cpp).
+// stop between the two leaves the previous pair intact (run_checkpoint.cpp).
 void save_run_state(const std::string& prefix, const dem::Simulation& sim, const LoopState& state);
 bool run_state_exists(const std::string& prefix);
-// What can be checked without the scene: the state's format and checksum and the .sim header and
-// checksum. InputError naming the file, so that `verify --resume` refuses a damaged folder before
-// it starts (load_run_state checks all of it again, and the scene).
-void check_run_state(const std::string& prefix);
 dem::Simulation load_run_state(const std::string& prefix, const dem::Scene& scene,
                                LoopState& state);
 
-}  // namespace scaleup::cli
+}  // namespace scaleup::verify

@@ -1,5 +1,6 @@
 // The end of a run: averages over the last revolution, the warnings and the summary.
-#include "simulate_run_state.hpp"
+#include "liquid_sampling.hpp"
+#include "run_state.hpp"
 
 #include "scaleup/scaling.hpp"
 
@@ -8,7 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace scaleup::cli {
+namespace scaleup::verify {
 
 namespace {
 
@@ -225,4 +226,4 @@ RunResult finish_run(const dem::Scene& scene, const RunOptions& options, dem::Si
 }
 
 
-}  // namespace scaleup::cli
+}  // namespace scaleup::verify

@@ -424,7 +424,8 @@ std::uint64_t fnv1a64(std::string_view bytes);
 enum class Geometry { slice, full };
 
 // How closely the simulation follows the real process; every field goes into report.json so a
-// result always says what it was computed with.
+// result always says what it was computed with. The defaults are verify's, chosen against the
+// direct run of bench/fidelity.json (README, "bench fidelity").
 struct Fidelity {
   Geometry geometry = Geometry::slice;
   double slice_width_factor = 1.0;            // slice width / one nozzle's wetted spot diameter
@@ -436,7 +437,9 @@ struct Fidelity {
   // stability tests allow (0.5 was within too, at no room).
   double rayleigh_fraction = 0.35;
   double shear_modulus_scale = 1.0;           // softer contacts: G x this, dt ~ G^-1/2
-  std::optional<double> replay_revolutions;   // record K revolutions of steady flow, replay
+  // Record K revolutions of steady flow, then replay it with the liquid alone: 1 revolution is
+  // within the direct run's replicate noise (bench/fidelity.json) at a fraction of the steps.
+  std::optional<double> replay_revolutions = 1.0;
   double settle_max_s = 1.0;
   int samples_per_run = 100;                  // observable and RSD samples over the rotation
 };

@@ -1,13 +1,18 @@
-// One DEM run of a scene as `scaleup simulate` does it (settle, rotate, sample, dump), kept apart
-// from the command line so that `verify` can run the same loop on the scenes it generates.
+// scaleup/verify.hpp — what lib/verify offers: the pipeline of `scaleup verify` without the
+// command line. One DEM run of a scene to its end (settle, rotate, sample, dump, checkpoint);
+// many such runs over the cores; and verify_scale_up, which runs both scales of a design and
+// returns their curves and the collapse verdict (lib/rsd). Options, printing and report files
+// are the caller's (tools/).
 #pragma once
 
-#include "liquid_sampling.hpp"
 #include "scaleup/dem.hpp"
+#include "scaleup/rsd.hpp"
+#include "scaleup/scaling.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -16,7 +21,34 @@
 #include <string_view>
 #include <vector>
 
-namespace scaleup::cli {
+namespace scaleup::verify {
+
+// ------------------------------------------------------------------------------------ liquid
+
+// The liquid side of a run (Sec. 4.1): water contents sampled into RSD curves by lib/rsd.
+struct LiquidRow {
+  double time_s, revolutions;
+  std::optional<double> rsd_all, rsd_experiment, rsd_axial_bins;
+  double mean_content;       // liquid / dry mass over the whole load
+  double mean_pore_filling;  // liquid / pore capacity over the whole load (0..1+)
+};
+
+struct LiquidSeries {
+  std::vector<LiquidRow> rows;
+  rsd::Curve all, experiment, axial_bins;  // against revolutions (time kept alongside)
+  double experiment_every_s = 300.0;       // Sec. 4.1: every 5 minutes unless the scene says
+  double next_experiment_s = 0.0;          // rotation time of the next experiment sample
+};
+
+// The RSD of one sampling's contents (Eq. 11); nullopt with fewer than 2 values or before any
+// liquid has landed on them (an RSD needs a positive mean).
+std::optional<double> sampled_rsd(const std::vector<double>& contents);
+
+// rsd.csv: time_s, revolutions, rsd_all, rsd_experiment, rsd_axial_bins, mean_content,
+// mean_pore_filling_pct (empty where a sampler did not run).
+std::string liquid_csv(const LiquidSeries& series);
+
+// --------------------------------------------------------------------------------- one run
 
 // An interval of drum rotation given in revolutions ("0.5 rev") or in time ("0.1 s", "20 ms").
 struct Interval {
@@ -103,6 +135,11 @@ struct RunResult {
 RunResult run_scene(const dem::Scene& scene, const RunOptions& options);
 inline std::string settled_fork(const std::string& fork_path) { return fork_path + "_settled"; }
 
+// What can be checked of a run's saved state (RunOptions::checkpoint.path) without its scene: the
+// state's format and checksum, the .sim header and checksum. InputError naming the file, so that
+// a resumed batch refuses a damaged folder before it starts (the run checks it all again).
+void check_run_state(const std::string& prefix);
+
 // The timeseries as CSV with a header line; a value observe() could not measure (no fitted
 // surface, or a bed too shallow for its fill level) is left empty.
 std::string timeseries_csv(const std::vector<TimeseriesRow>& rows);
@@ -115,4 +152,124 @@ long planned_steps(const dem::Scene& scene);
 // angle_of_repose_deg is nan"), so that no NaN or inf is ever written.
 void require_finite(const nlohmann::json& value, const std::string& file);
 
-}  // namespace scaleup::cli
+
+// ------------------------------------------------------------------------------ many runs
+
+// Several independent runs (replicates x scales, sweep points) over the cores, resumable: each
+// run checkpoints under its own prefix, and request_stop() makes all of them save and stop.
+struct RunJob {
+  std::string label;  // "lab seed 1", shown in messages
+  dem::Scene scene;
+  Interval sample_every;
+  std::string checkpoint_prefix;  // empty: no checkpoints
+  // Droplet replicates (RunOptions): a base run forks at fork_path; a replicate names its base
+  // job, waits for that fork and starts from it. Both recast with recast_seed.
+  std::string fork_path;
+  int base_job = -1;
+  std::optional<std::uint64_t> recast_seed;
+};
+
+// The rate that makes a plan's ETA the real time: eleven verify runs of bench/verdicts.sh (D/d
+// 32, two fillings x two droplet seeds per scale) and Table 2 at the default fidelity ran 2.07 to
+// 2.27 times faster than 4e6 predicted, two runs side by side at load about 2 (8.3e6 to 9.1e6
+// per core). 8e6 leaves a margin for a busier machine. Replayed steps cost too little to count.
+inline constexpr double particle_steps_per_core_second = 8e6;
+
+struct RunPlan {
+  int cores = 1;
+  int workers = 1;          // runs at the same time
+  int threads_per_run = 1;  // OpenMP threads of each
+  double planned_particle_steps = 0;
+  double eta_s = 0;  // at particle_steps_per_core_second
+  std::vector<double> particle_steps;  // per job
+};
+// Independent runs side by side when there are two or more of them and two or more cores (each
+// single-threaded: no synchronisation at all), else one run at a time on every core.
+RunPlan plan_runs(const std::vector<RunJob>& jobs, int cores);
+
+struct BatchOptions {
+  double checkpoint_every_wall_s = 300.0;
+  bool resume = false;
+  // Called from the runs' threads, often (each run's progress); throttling is the caller's.
+  std::function<void(std::size_t job, const RunProgress&)> progress;
+};
+
+// Results in job order. Throws RunInterrupted (after every run has saved its state) when a stop
+// was requested, or the first run's error once the others have stopped.
+std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& plan,
+                                const BatchOptions& options);
+
+// A stop for every run of run_jobs, checked between chunks of steps. request_stop is
+// async-signal-safe (a lock-free flag), so a SIGINT handler may call it.
+void request_stop() noexcept;
+void clear_stop_request() noexcept;
+bool stop_requested() noexcept;
+
+// ---------------------------------------------------------------------------- both scales
+
+// Sec. 4.1: the 95 % band of RSD at 100 % pore filling.
+inline constexpr double paper_rsd_low = 0.09, paper_rsd_high = 0.109;
+
+struct ScaleRuns {
+  std::string name;  // "lab", "plant"
+  dem::DrumScene built;
+  std::vector<std::uint64_t> seeds;  // filling seed of each run
+  std::vector<std::optional<std::uint64_t>> droplet_seeds;  // of each run that recasts droplets
+  std::vector<RunResult> runs;  // one per entry of seeds
+};
+
+struct Analysis {
+  // "scales": per scale, each run's figures and curve, the summaries (RSD at end of spray against
+  // the paper's band, revolutions to RSD 0.1) and the replicate band; "verdict": the verdict with
+  // its criteria. Every number finite; what cannot be computed is null with a reason.
+  nlohmann::json report;
+  // rsd::scale_up_verdict of the first scale (lab) against the second (plant); nullopt when the
+  // curves cannot be compared (the report's verdict then says why: no collapse).
+  std::optional<rsd::ScaleUpVerdict> verdict;
+};
+Analysis analyse_scales(const std::vector<ScaleRuns>& scales, const rsd::VerdictOptions& options);
+
+// Mean and standard deviation (n - 1; null with one run) of the numbers among one figure's
+// values over replicate runs (nulls are runs without it), and how many there were.
+nlohmann::json mean_and_spread(const std::vector<nlohmann::json>& values);
+
+// "within", "above" or "below" the paper's 0.09-0.109 band.
+std::string against_paper_band(double rsd);
+
+// Both scales of a design (scaling's design_plant or check_proposal) simulated and judged.
+struct VerifyRequest {
+  DrumSetting lab, plant;
+  dem::Fidelity fidelity;    // how each scale becomes a scene (dem::scene_for_drum)
+  dem::ModelSettings model;  // contact and transfer law
+  int fillings = 2;          // filling seeds per scale: the mechanics' part of the band
+  int droplet_seeds = 1;     // droplet seeds per filling: the liquid's part, replayed
+  std::uint64_t seed = 1;    // filling k runs seed + k at every scale
+  rsd::VerdictOptions verdict;
+  int cores = 0;  // 0: every hardware thread
+  // Checkpoints and droplet forks go to work_dir/<scale>_seed<N>...; empty: none, which runs
+  // one droplet seed only. With batch.resume, runs that saved a state there continue from it.
+  std::string work_dir;
+  BatchOptions batch;
+};
+
+// The scenes, seeds and jobs of a request, and their cost, before anything runs (a dry run).
+// Throws InputError naming the field for a request it cannot run.
+struct VerifyPlan {
+  std::vector<ScaleRuns> scales;  // lab, plant; no runs yet
+  std::vector<RunJob> jobs;       // mechanics runs first, then their droplet replicates
+  std::vector<int> scale_of_job;
+  RunPlan runs;
+};
+VerifyPlan plan_verify(const VerifyRequest& request);
+
+struct VerifyResult {
+  std::vector<ScaleRuns> scales;  // lab, plant, with their runs
+  Analysis analysis;
+  bool collapse = false;  // analysis.report["verdict"]["collapse"]
+};
+// Runs a plan's jobs (RunInterrupted after a stop request, every run's state saved) and judges
+// them; verify_scale_up plans and runs in one call.
+VerifyResult run_plan(VerifyPlan plan, const VerifyRequest& request);
+VerifyResult verify_scale_up(const VerifyRequest& request);
+
+}  // namespace scaleup::verify
