@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "output_files.hpp"
+#include "run_progress.hpp"
 #include "scaleup/verify.hpp"
 
 #include "scaleup/dem.hpp"
@@ -38,17 +39,6 @@ struct SimulateOptions {
   bool threads_given = false;
   bool dry_run = false;
 };
-
-std::string duration_text(double s) {
-  char buffer[32];
-  if (s < 120)
-    std::snprintf(buffer, sizeof buffer, "%.0f s", s);
-  else if (s < 7200)
-    std::snprintf(buffer, sizeof buffer, "%.0f min %02.0f s", std::floor(s / 60), std::fmod(s, 60));
-  else
-    std::snprintf(buffer, sizeof buffer, "%.1f h", s / 3600);
-  return buffer;
-}
 
 // One line on a terminal's stderr, rewritten in place; nothing at all when stderr is a file or a
 // pipe, so that logs and test captures hold only the messages that matter.
@@ -107,11 +97,7 @@ void print_dry_run(const dem::Scene& scene, int threads) {
   const long steps = planned_steps(scene);
   nlohmann::json j;
   j["particles"] = sim.size();
-  j["time_step_s"] = plan.time_step_s;
-  j["rayleigh_time_s"] = plan.rayleigh_time_s;
-  j["rayleigh_fraction"] = plan.rayleigh_fraction;
-  j["hertz_time_s"] = plan.hertz_time_s;
-  j["impact_speed_m_per_s"] = plan.impact_speed_m_per_s;
+  j.update(dem::to_json(plan));
   j["speed_rpm"] = scene.speed_rad_per_s * 60.0 / (2.0 * std::numbers::pi);
   j["froude"] = scene.speed_rad_per_s * scene.speed_rad_per_s * scene.drum_diameter_m /
                 (2.0 * scene.gravity_m_per_s2);

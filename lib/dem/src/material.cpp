@@ -92,6 +92,14 @@ TimeStepPlan plan_time_step(const Scene& scene) {
   return plan;
 }
 
+nlohmann::json to_json(const TimeStepPlan& plan) {
+  return {{"time_step_s", plan.time_step_s},
+          {"rayleigh_time_s", plan.rayleigh_time_s},
+          {"rayleigh_fraction", plan.rayleigh_fraction},
+          {"hertz_time_s", plan.hertz_time_s},
+          {"impact_speed_m_per_s", plan.impact_speed_m_per_s}};
+}
+
 }  // namespace scaleup::dem
 
 namespace scaleup::dem {

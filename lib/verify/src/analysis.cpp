@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 namespace scaleup::verify {
@@ -13,11 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
 
 json mean_of(const std::vector<json>& values) { return mean_and_spread(values)["mean"]; }
 
@@ -112,7 +106,7 @@ json verdict_json(const rsd::ScaleUpVerdict& sv, const rsd::VerdictOptions& o) {
           {"tolerance_from_replicates", sv.lab_runs + sv.plant_runs > 2},
           {"window", {{"from_revolution", sv.window_from_revolution},
                       {"to_revolution", sv.window_to_revolution},
-                      {"rule", "opens at " + fmt("%g", o.window_start) +
+                      {"rule", "opens at " + json(o.window_start).dump() +
                                    " of the lab's spray (the paper's first sample, 5 of 20 "
                                    "min, Sec. 4.1) and runs to the end of the runs"}}},
           {"options", {{"target_rsd", o.target_rsd},

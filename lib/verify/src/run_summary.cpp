@@ -132,11 +132,7 @@ RunResult finish_run(const dem::Scene& scene, const RunOptions& options, dem::Si
   s["steps"] = sim.steps();
   s["settle_steps"] = settle_steps;
   s["rotation_steps"] = sim.steps() - settle_steps;
-  s["time_step_s"] = plan.time_step_s;
-  s["rayleigh_time_s"] = plan.rayleigh_time_s;
-  s["rayleigh_fraction"] = plan.rayleigh_fraction;
-  s["hertz_time_s"] = plan.hertz_time_s;
-  s["impact_speed_m_per_s"] = plan.impact_speed_m_per_s;
+  s.update(dem::to_json(plan));
   s["speed_rpm"] = scene.speed_rad_per_s * 60.0 / (2.0 * std::numbers::pi);
   s["simulated_time_s"] = sim.time_s();
   s["settle_time_s"] = settle_time_s;

@@ -234,6 +234,8 @@ struct TimeStepPlan {
 
 // Throws InputError when the step is above max_rayleigh_fraction_for(restitution) x Rayleigh time.
 TimeStepPlan plan_time_step(const Scene& scene);
+// time_step_s, rayleigh_time_s, rayleigh_fraction, hertz_time_s, impact_speed_m_per_s.
+nlohmann::json to_json(const TimeStepPlan& plan);
 
 // Hertz collision duration t_c = 2.868 (m*^2 / (R* E*^2 v0))^(1/5) (Johnson, Contact Mechanics,
 // Eq. 11.24), E* the effective modulus of Eq. 4 (errata form).
