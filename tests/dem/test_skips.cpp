@@ -63,10 +63,10 @@ TEST_CASE("skipping end walls in a periodic slice changes no bit", "[dem][skip]"
 TEST_CASE("skipping the rolling term at mu_r = 0 changes no bit, either model", "[dem][skip]") {
   Scene s = small_slice();
   s.particle.rolling_friction = s.wall.rolling_friction = 0.0;
-  // Not yet epsd2: compiled in at mu_r = 0 its torque is zero (test_rolling_epsd2.cpp), but 161 of
-  // these 2700 values differ from the pass without it, by up to 1.8e-14 after 600 steps, so
-  // something in that pass is rounded differently; not found yet (issue 16). A scene at mu_r = 0
-  // runs without it, as the skip is on by default.
+  // Not epsd2: compiled in at mu_r = 0 its torque is zero (test_rolling_epsd2.cpp), but 161 of
+  // these 2700 values differ from the pass without it, by up to 1.8e-14 after 600 steps: GCC fuses
+  // multiply-adds differently in that instantiation (with -ffp-contract=off the two agree bit for
+  // bit; README, "The DEM kernel"). A scene at mu_r = 0 runs without it: the skip is on by default.
   for (RollingModel model : {RollingModel::epsd_type_a, RollingModel::cdt}) {
     INFO("model " << (model == RollingModel::cdt ? "cdt" : "type A"));
     s.rolling_model = model;
