@@ -265,7 +265,24 @@ void NeighbourList::rebuild(Particles& p) {
 
 std::vector<int> NeighbourList::cell_order(const Particles& p) {
   bin(p);  // z outside [0, L) in a periodic slice is clamped to an end layer: order only
-  return cell_items_;
+  // Columns along the axis, x slowest, not the binning's z-slowest layers: the threads take
+  // contiguous runs of particles, and with layers along z the periodic wrap made the first and the
+  // last layer neighbours, so every step the two threads shared the pairs across both their
+  // meeting plane and the wrap. In x-columns they meet at one plane across x only: 2 threads ran
+  // 21.0 M particle-steps/s before, 25.0 M after, on the Table 3 slice (bench_slice, alternated;
+  // y-columns 24.8 M); 1 thread is unchanged.
+  const std::size_t n = p.size();
+  const int ncells = nx_ * ny_ * nz_;
+  std::vector<int> column_cell(n), start(ncells + 1, 0), order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int c = cell_of_[i];
+    const int cx = c % nx_, cy = (c / nx_) % ny_, cz = c / (nx_ * ny_);
+    column_cell[i] = (cx * ny_ + cy) * nz_ + cz;
+    ++start[column_cell[i] + 1];
+  }
+  for (int c = 0; c < ncells; ++c) start[c + 1] += start[c];
+  for (std::size_t i = 0; i < n; ++i) order[start[column_cell[i]]++] = static_cast<int>(i);
+  return order;
 }
 
 void NeighbourList::renumber(const std::vector<int>& order) {

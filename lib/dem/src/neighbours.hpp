@@ -89,8 +89,9 @@ class NeighbourList : public ListedPairs {
   // Rebuilds the list; in a periodic slice it first wraps z into [0, L).
   void rebuild(Particles& p);
   long rebuilds() const { return rebuilds_; }
-  // The particles in cell order (z layer, then y row, then x cell): new index k for old particle
-  // order[k]. Renumbered so, particles close in space are close in memory and in one thread's run.
+  // The particles in column order (x, then y, then z along the axis, fastest): new index k for old
+  // particle order[k]. Renumbered so, particles close in space are close in memory and in one
+  // thread's run, and the threads' runs meet at one plane across x.
   std::vector<int> cell_order(const Particles& p);
   // Re-expresses the contact history in that numbering, so that the next rebuild carries it over;
   // until then the list holds history only (rows of touching pairs), no pass may read it.

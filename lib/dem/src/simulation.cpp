@@ -84,7 +84,7 @@ Simulation::Impl::Impl(const Scene& s, std::vector<ParticleState> initial)
 // A flowing bed mixes its numbering, and then one thread's contiguous run of rows gathers the
 // partners that the other core moves in its half of the kick and drift: 2 threads ran 1.87x
 // slower on a shuffled 8000-particle slice than on a sorted one (bench/bench_order.cpp). Renumbering
-// in cell order every few rebuilds keeps the runs apart in space; below the parallel threshold
+// in column order every few rebuilds keeps the runs apart in space; below the parallel threshold
 // it would gain nothing. A replay's recording and its playback name particles by index, so from
 // the start of the recording the numbering stays as it is. The sort depends on the state alone,
 // never on the thread count, so that runs stay bit-identical for any number of threads.
