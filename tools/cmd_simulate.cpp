@@ -10,7 +10,6 @@
 #include "scaleup/scaling.hpp"
 
 #include <omp.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -19,6 +18,7 @@
 #include <memory>
 #include <numbers>
 #include <regex>
+#include <string_view>
 
 namespace scaleup::cli {
 
@@ -40,43 +40,21 @@ struct SimulateOptions {
   bool dry_run = false;
 };
 
-// One line on a terminal's stderr, rewritten in place; nothing at all when stderr is a file or a
-// pipe, so that logs and test captures hold only the messages that matter.
-class ProgressLine {
- public:
-  ProgressLine() : enabled_(::isatty(STDERR_FILENO) == 1) {}
-  ~ProgressLine() {
-    if (shown_) std::fputs("\r\033[K", stderr);  // leave the terminal clean for what follows
+// The progress line of one run: its phase, simulated time, revolutions, speed and ETA.
+std::string progress_text(const RunProgress& p) {
+  char line[200];
+  if (std::string_view(p.phase) == "settling") {
+    std::snprintf(line, sizeof line, "settling the bed (t = %.3f s simulated) ...",
+                  p.simulated_time_s);
+  } else {
+    const std::string eta = p.eta_s >= 0 ? duration_text(p.eta_s) : "?";
+    std::snprintf(line, sizeof line,
+                  "t = %.3f s simulated, %.2f / %g rev, %.3g particle-steps/s, ETA %s",
+                  p.simulated_time_s, p.revolutions, p.target_revolutions,
+                  p.particle_steps_per_second, eta.c_str());
   }
-  ProgressLine(const ProgressLine&) = delete;
-  ProgressLine& operator=(const ProgressLine&) = delete;
-
-  void update(const RunProgress& p) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    // At most two updates a second: a terminal redrawn faster only costs time.
-    if (shown_ && now - last_ < std::chrono::milliseconds(500)) return;
-    last_ = now;
-    shown_ = true;
-    char line[200];
-    if (std::string_view(p.phase) == "settling") {
-      std::snprintf(line, sizeof line, "settling the bed (t = %.3f s simulated) ...",
-                    p.simulated_time_s);
-    } else {
-      const std::string eta = p.eta_s >= 0 ? duration_text(p.eta_s) : "?";
-      std::snprintf(line, sizeof line,
-                    "t = %.3f s simulated, %.2f / %g rev, %.3g particle-steps/s, ETA %s",
-                    p.simulated_time_s, p.revolutions, p.target_revolutions,
-                    p.particle_steps_per_second, eta.c_str());
-    }
-    std::fprintf(stderr, "\r\033[K%s", line);
-    std::fflush(stderr);
-  }
-
- private:
-  bool enabled_, shown_ = false;
-  std::chrono::steady_clock::time_point last_{};
-};
+  return line;
+}
 
 // Outputs of an earlier run in DIR would otherwise sit beside this run's and, if this one is
 // stopped by a guard, pass for its result.
@@ -139,8 +117,10 @@ void run_simulate(const SimulateOptions& o) {
   run.scene_json = scene_json;
   RunResult result;
   {
-    ProgressLine progress;
-    run.progress = [&progress](const RunProgress& p) { progress.update(p); };
+    TerminalLine line;
+    run.progress = [&line](const RunProgress& p) {
+      if (line.due()) line.show(progress_text(p));
+    };
     result = run_scene(scene, run);
   }
   // summary.json last: its presence says that the run finished and everything else is there.

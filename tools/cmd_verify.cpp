@@ -262,9 +262,9 @@ void run_verify(VerifyOptions o) {
   }
   install_stop_handlers();
   verify::VerifyResult result;
+  BatchProgress progress(vplan.jobs.size());
+  request.batch.progress = progress.progress();
   try {
-    BatchProgress progress(vplan.jobs.size());
-    request.batch.progress = progress.progress();
     result = verify::run_plan(std::move(vplan), request);
   } catch (const verify::RunInterrupted& e) {
     std::fprintf(stderr, "scaleup: stopped by a signal; every run saved its state in %s/"
@@ -273,6 +273,7 @@ void run_verify(VerifyOptions o) {
     std::fflush(stdout);
     std::exit(130);
   }
+  request.batch.progress = nullptr;  // the request is not to call a line that is done with
   const std::vector<verify::ScaleRuns>& scales = result.scales;
   json report = result.analysis.report;
   report["inputs"] = {{"input_file", o.input_file}, {"mode", sc.mode},

@@ -32,32 +32,46 @@ void install_stop_handlers() {
   std::signal(SIGTERM, on_stop_signal);
 }
 
-BatchProgress::BatchProgress(std::size_t runs)
-    : enabled_(::isatty(STDERR_FILENO) == 1), fraction_(runs, 0.0),
-      start_(std::chrono::steady_clock::now()) {}
+TerminalLine::TerminalLine() : enabled_(::isatty(STDERR_FILENO) == 1) {}
 
-BatchProgress::~BatchProgress() {
-  if (shown_) std::fputs("\r\033[K", stderr);
+TerminalLine::~TerminalLine() {
+  if (shown_) std::fputs("\r\033[K", stderr);  // leave the terminal clean for what follows
 }
 
+bool TerminalLine::due() {
+  if (!enabled_) return false;
+  const auto now = std::chrono::steady_clock::now();
+  if (shown_ && now - last_ < std::chrono::milliseconds(500)) return false;
+  last_ = now;
+  shown_ = true;
+  return true;
+}
+
+void TerminalLine::show(const std::string& text) {
+  std::fprintf(stderr, "\r\033[K%s", text.c_str());
+  std::fflush(stderr);
+}
+
+BatchProgress::BatchProgress(std::size_t runs)
+    : fraction_(runs, 0.0), start_(std::chrono::steady_clock::now()) {}
+
 void BatchProgress::update(std::size_t job, const verify::RunProgress& p) {
-  if (!enabled_) return;
+  if (!line_.enabled()) return;
   std::lock_guard<std::mutex> lock(mutex_);
   fraction_[job] =
       p.target_revolutions > 0 ? std::min(1.0, p.revolutions / p.target_revolutions) : 0.0;
-  const auto now = std::chrono::steady_clock::now();
-  if (shown_ && now - last_ < std::chrono::milliseconds(500)) return;
-  last_ = now;
-  shown_ = true;
+  if (!line_.due()) return;
   double done = 0;
   for (double x : fraction_) done += x;
   done /= static_cast<double>(fraction_.size());
-  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   // Settling is not in the fraction, so the first estimate comes once rotation has begun.
   const std::string eta = done > 0.01 ? duration_text(elapsed * (1 - done) / done) : "?";
-  std::fprintf(stderr, "\r\033[K%zu runs: %.1f %% done, %s elapsed, ETA %s", fraction_.size(),
-               100.0 * done, duration_text(elapsed).c_str(), eta.c_str());
-  std::fflush(stderr);
+  char text[160];
+  std::snprintf(text, sizeof text, "%zu runs: %.1f %% done, %s elapsed, ETA %s",
+                fraction_.size(), 100.0 * done, duration_text(elapsed).c_str(), eta.c_str());
+  line_.show(text);
 }
 
 }  // namespace scaleup::cli

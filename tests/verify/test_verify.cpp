@@ -50,7 +50,7 @@ TEST_CASE("verify_scale_up runs both scales of a design and judges them as scale
   REQUIRE(result.analysis.verdict.has_value());
   const rsd::ScaleUpVerdict& v = *result.analysis.verdict;
   CHECK_FALSE(v.criteria.empty());
-  CHECK(result.collapse == v.collapse);
+  CHECK(result.collapse() == v.collapse);
   const json& mine = result.analysis.report;
   CHECK(mine["verdict"]["collapse"] == v.collapse);
 

@@ -103,7 +103,7 @@ void NeighbourList::bin(const Particles& p) {
     const int cx = std::clamp(static_cast<int>(r.x() / cell_m_), 0, nx_ - 1);
     const int cy = std::clamp(static_cast<int>(r.y() / cell_m_), 0, ny_ - 1);
     const int cz = std::clamp(static_cast<int>(r.z() / cell_z_), 0, nz_ - 1);
-    cell_of_[i] = (cz * ny_ + cy) * nx_ + cx;
+    cell_of_[i] = cell_index(cx, cy, cz, ny_, nz_);
     ++cell_start_[cell_of_[i] + 1];
   }
   most_in_cell_ = 0;
@@ -150,7 +150,7 @@ void NeighbourList::rebuild(Particles& p) {
   const int most_in_row = 27 * most_in_cell_ * (all_images ? 3 : 1);
   auto visit_row = [=](int i, int* out, std::int8_t* out_image) {
     const int c = cell_of[i];
-    const int cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+    const int cz = c % nz, cy = (c / nz) % ny, cx = c / (nz * ny);
     const Vec3 xi = x[i];
     const double ri = radius[i];
     const int dz_lo = nz == 1 ? 0 : -1, dz_hi = nz == 1 ? 0 : 1;
@@ -170,7 +170,7 @@ void NeighbourList::rebuild(Particles& p) {
         for (int dx = -1; dx <= 1; ++dx) {
           const int xc = cx + dx;
           if (xc < 0 || xc >= nx) continue;
-          const int cell = (zc * ny + yc) * nx + xc;
+          const int cell = cell_index(xc, yc, zc, ny, nz);
           const int k_end = cell_start[cell + 1];
           // Without a branch per candidate: written in any case, kept by the count. Half the
           // candidates are j < i and many lie out of reach; with the two branches the rebuild
@@ -265,24 +265,13 @@ void NeighbourList::rebuild(Particles& p) {
 
 std::vector<int> NeighbourList::cell_order(const Particles& p) {
   bin(p);  // z outside [0, L) in a periodic slice is clamped to an end layer: order only
-  // Columns along the axis, x slowest, not the binning's z-slowest layers: the threads take
-  // contiguous runs of particles, and with layers along z the periodic wrap made the first and the
-  // last layer neighbours, so every step the two threads shared the pairs across both their
-  // meeting plane and the wrap. In x-columns they meet at one plane across x only: 2 threads ran
-  // 21.0 M particle-steps/s before, 25.0 M after, on the Table 3 slice (bench_slice, alternated;
-  // y-columns 24.8 M); 1 thread is unchanged.
-  const std::size_t n = p.size();
-  const int ncells = nx_ * ny_ * nz_;
-  std::vector<int> column_cell(n), start(ncells + 1, 0), order(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int c = cell_of_[i];
-    const int cx = c % nx_, cy = (c / nx_) % ny_, cz = c / (nx_ * ny_);
-    column_cell[i] = (cx * ny_ + cy) * nz_ + cz;
-    ++start[column_cell[i] + 1];
-  }
-  for (int c = 0; c < ncells; ++c) start[c + 1] += start[c];
-  for (std::size_t i = 0; i < n; ++i) order[start[column_cell[i]]++] = static_cast<int>(i);
-  return order;
+  // The bins' own order: columns along the axis, x slowest. The threads take contiguous runs of
+  // particles; in z-layers the periodic wrap made the first and the last layer neighbours, so
+  // every step the two threads shared the pairs across both their meeting plane and the wrap. In
+  // x-columns they meet at one plane across x only: 2 threads ran 21.0 M particle-steps/s in
+  // layers, 25.0 M in columns, on the Table 3 slice (bench_slice, alternated; y-columns 24.8 M);
+  // 1 thread is unchanged.
+  return cell_items_;
 }
 
 void NeighbourList::renumber(const std::vector<int>& order) {
@@ -354,7 +343,7 @@ int NeighbourList::first_hit_below(const Particles& p, double x, double z) const
     for (int czr = cz_lo; czr <= cz_hi; ++czr) {
       const int cz = domain_.periodic ? ((czr % nz_) + nz_) % nz_ : czr;
       for (int cx = cx_lo; cx <= cx_hi; ++cx) {
-        const int cell = (cz * ny_ + cy) * nx_ + cx;
+        const int cell = cell_index(cx, cy, cz, ny_, nz_);
         for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
           const int i = cell_items_[k];
           const double dx = p.x[i].x() - x;

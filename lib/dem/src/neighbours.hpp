@@ -115,6 +115,8 @@ class NeighbourList : public ListedPairs {
 
  private:
   void bin(const Particles& p);
+  // Cells numbered in columns along the axis: x slowest, z fastest (see cell_order for why).
+  static int cell_index(int cx, int cy, int cz, int ny, int nz) { return (cx * ny + cy) * nz + cz; }
   Domain domain_;
   double skin_m_;
   double cutoff_m_;

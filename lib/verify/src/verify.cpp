@@ -91,7 +91,6 @@ VerifyResult run_plan(VerifyPlan plan, const VerifyRequest& request) {
   for (std::size_t j = 0; j < results.size(); ++j)
     out.scales[plan.scale_of_job[j]].runs.push_back(std::move(results[j]));
   out.analysis = analyse_scales(out.scales, request.verdict);
-  out.collapse = out.analysis.report["verdict"]["collapse"].get<bool>();
   return out;
 }
 

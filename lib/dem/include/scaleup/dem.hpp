@@ -399,10 +399,12 @@ class Simulation {
 // scene rolls by epsd2), so a format 8 file's pair arrays would be misread. Format 10 stores that
 // array empty unless the scene rolls by epsd2 (it is kept only then), which a format 9 reader
 // would call damaged and which a format 9 file, read as format 10, would hold stale. Format 11
-// adds the replay's droplet recasting (its flag and random state).
+// adds the replay's droplet recasting (its flag and random state). Format 12 numbers the
+// neighbour grid's cells in columns along the axis (z fastest), so a format 11 file's cell arrays
+// would bin the particles into the wrong cells.
 
 struct CheckpointHeader {
-  static constexpr std::uint32_t current_format = 11;
+  static constexpr std::uint32_t current_format = 12;
   std::uint32_t format = 0;
   std::size_t header_size = 0;      // bytes before the payload
   std::uint64_t payload_size = 0;

@@ -265,7 +265,8 @@ VerifyPlan plan_verify(const VerifyRequest& request);
 struct VerifyResult {
   std::vector<ScaleRuns> scales;  // lab, plant, with their runs
   Analysis analysis;
-  bool collapse = false;  // analysis.report["verdict"]["collapse"]
+  // The verdict's answer: false too where the curves could not be compared (no verdict).
+  bool collapse() const { return analysis.verdict && analysis.verdict->collapse; }
 };
 // Runs a plan's jobs (RunInterrupted after a stop request, every run's state saved) and judges
 // them; verify_scale_up plans and runs in one call.
