@@ -44,11 +44,13 @@ if [ "$quick" = 1 ]; then
   fillings=(--replicates 1)
   rpm=1,10,25,50
   ratios=10,16
+  size_replicates=2
 else
   coarse=()
   fillings=()
   rpm=1,5,10,15,20,25,50
   ratios=10,16,24
+  size_replicates=3
 fi
 froude_cmd="sweep froude $data/fig14_froude_slice_lab.json --rpm $rpm ${coarse[*]}"
 rows=("table2_collapse|verify $data/table2_lab.json --scale 2 ${coarse[*]} ${fillings[*]}"
@@ -57,7 +59,7 @@ rows=("table2_collapse|verify $data/table2_lab.json --scale 2 ${coarse[*]} ${fil
       "table3_large|verify $data/table3_small_to_large.json ${coarse[*]} ${fillings[*]}"
       "froude_optimum|$froude_cmd"
       "regimes|$froude_cmd"
-      "particle_size|sweep size $data/table3_small_slice_lab.json --diameter-ratios $ratios --scales 1 --replicates 2")
+      "particle_size|sweep size $data/table3_small_slice_lab.json --diameter-ratios $ratios --scales 1 --replicates $size_replicates")
 
 for r in "${rows[@]}"; do
   IFS='|' read -r name cmd <<<"$r"

@@ -94,15 +94,23 @@ def particle_size(name):
     s = load(name, "sweep.json")
     if not s:
         return None
-    first, crossing = [], []
-    for p in s["points"]:
-        first.append((p["point"]["diameter_ratio"], p["curve"]["rsd"][0]))
-        crossing.append(p["revolutions_to_rsd_0.1"])
-    text = "; ".join(f"D/d {r:g}: first RSD {num(x)}, RSD 0.1 at {num(c)} rev"
-                     for (r, x), c in zip(first, crossing))
+    first = [(p["point"]["diameter_ratio"], p["curve"]["rsd"][0]) for p in s["points"]]
+    text = "first RSD " + ", ".join(f"{num(x)} (D/d {r:g})" for r, x in first)
     rising = all(a[1] < b[1] for a, b in zip(first, first[1:]))
-    same = None not in crossing and max(crossing) <= 1.1 * min(crossing)
-    return text, rising and same
+    # "As uniform after the same revolutions" is read as verify reads a scale-up: the curves of
+    # one D/d and the next collapse within their replicate band (sweep.json "comparisons").
+    # The paper finds it above D/d 10, so pairs that include D/d 10 or less are shown, not judged.
+    above = True
+    for c in s["comparisons"]:
+        lo, hi = c["diameter_ratios"]
+        v = c["verdict"]
+        worst = criterion(v, "curve_max_distance") if v else None
+        got = (f"{v['words']}, max {num(worst['difference'])} / {num(worst['tolerance'])}"
+               if v else "not compared: " + c["reason"])
+        text += f"; D/d {lo:g} against {hi:g}: {got}"
+        if lo > 10:
+            above = above and v is not None and v["process_scales"]
+    return text, rising and above
 
 
 rows = [

@@ -17,6 +17,8 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <string>
 #include <thread>
 
 namespace scaleup::cli {
@@ -213,6 +215,47 @@ void run_froude(const SweepOptions& o) {
   std::printf("%s\n", sweep["fit"].dump(2).c_str());
 }
 
+// The runs of one sweep value, as the verdict reads a scale's.
+verify::ScaleRuns runs_of(std::size_t value, const std::vector<Point>& points,
+                          const std::vector<RunResult>& results) {
+  verify::ScaleRuns s;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (points[i].value != value) continue;
+    if (s.runs.empty()) s.name = points[i].label.dump(), s.built = points[i].built;
+    s.seeds.push_back(points[i].seed);
+    s.droplet_seeds.push_back(std::nullopt);
+    s.runs.push_back(results[i]);
+  }
+  return s;
+}
+
+// Fig. 15A's "as uniform after the same revolutions", read by verify's own criteria: at each drum
+// size, each D/d against the next, the smaller one in the lab's place. Its "process_scales" says
+// whether the two curves collapse in revolutions within their replicate band; the time to RSD 0.1
+// alone would not (near 0.1 the curves fall by about 0.002 a revolution, so 0.02 in RSD reads as
+// ten revolutions).
+json size_comparisons(const SweepOptions& o, const std::vector<Point>& points,
+                      const std::vector<RunResult>& results) {
+  const std::size_t sizes = o.scales.size();
+  json out = json::array();
+  for (std::size_t s = 0; s < sizes; ++s)
+    for (std::size_t r = 0; r + 1 < o.diameter_ratios.size(); ++r) {
+      const verify::ScaleRuns a = runs_of(r * sizes + s, points, results),
+                              b = runs_of((r + 1) * sizes + s, points, results);
+      std::string why;
+      const std::optional<json> verdict = verify::compare_runs(a, b, {}, why);
+      json pair = {{"scale", o.scales[s]},
+                   {"diameter_ratios", {o.diameter_ratios[r], o.diameter_ratios[r + 1]}},
+                   {"verdict", verdict ? *verdict : json()}};
+      if (!verdict) pair["reason"] = why;
+      std::printf("D/d %g against %g at scale %g: %s\n", o.diameter_ratios[r],
+                  o.diameter_ratios[r + 1], o.scales[s],
+                  verdict ? (*verdict)["reason"].get<std::string>().c_str() : why.c_str());
+      out.push_back(pair);
+    }
+  return out;
+}
+
 void run_size(const SweepOptions& o) {
   dem::ModelSettings dem;
   const DrumSetting lab = read_lab(o, dem);
@@ -276,6 +319,7 @@ void run_size(const SweepOptions& o) {
                     {"runs", runs}});
   }
   json sweep = {{"lab_file", o.lab_file}, {"points", rows}, {"replicates", o.replicates},
+                {"comparisons", size_comparisons(o, points, *results)},
                 {"finding", "Sec. 5.2: particle size stops mattering above D/d of about 10"}};
   require_finite(sweep, "sweep.json");
   report::write_svg(o.out_dir + "/rsd_vs_size.svg", plot);

@@ -103,6 +103,20 @@ TEST_CASE("sweep size runs each D/d at each drum size", "[sweep]") {
     CHECK(p["rsd_at_end_of_spray"].is_number());
   }
   CHECK(count_paths(slurp(d / "rsd_vs_size.svg")) == 4);
+  // At each drum size, D/d 12 against 16 by verify's criteria (one run each: the stated
+  // tolerances alone).
+  REQUIRE(sweep["comparisons"].size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const json& c = sweep["comparisons"][k];
+    CHECK(c["scale"] == (k == 0 ? 1.0 : 1.5));
+    CHECK(c["diameter_ratios"] == json::array({12.0, 16.0}));
+    REQUIRE(c["verdict"].is_object());
+    CHECK(c["verdict"]["process_scales"].is_boolean());
+    bool has_max = false;
+    for (const json& cr : c["verdict"]["criteria"]) has_max = has_max || cr["name"] == "curve_max_distance";
+    CHECK(has_max);
+  }
+  CHECK(r.out.find("D/d 12 against 16 at scale 1.5: ") != std::string::npos);
 }
 
 TEST_CASE("sweep size draws the replicates' mean curve with its band", "[sweep]") {

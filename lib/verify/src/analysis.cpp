@@ -248,4 +248,15 @@ Analysis analyse_scales(const std::vector<ScaleRuns>& scales,
   return result;
 }
 
+std::optional<json> compare_runs(const ScaleRuns& first, const ScaleRuns& second,
+                                 const rsd::VerdictOptions& options, std::string& why) {
+  try {
+    return verdict_json(
+        rsd::scale_up_verdict(replicates_of(first), replicates_of(second), options), options);
+  } catch (const rsd::DataError& e) {
+    why = e.what();
+    return std::nullopt;
+  }
+}
+
 }  // namespace scaleup::verify

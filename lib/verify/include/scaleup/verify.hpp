@@ -229,6 +229,13 @@ struct Analysis {
 };
 Analysis analyse_scales(const std::vector<ScaleRuns>& scales, const rsd::VerdictOptions& options);
 
+// The verdict of any two sets of runs, `first` in the lab's place (its spray opens the window),
+// as report.json's "verdict" holds it: how a study compares its points (sweep size: one D/d
+// against the next) by the same criteria as a scale-up. nullopt and `why` when the curves cannot
+// be compared.
+std::optional<nlohmann::json> compare_runs(const ScaleRuns& first, const ScaleRuns& second,
+                                           const rsd::VerdictOptions& options, std::string& why);
+
 // Mean and standard deviation (n - 1; null with one run) of the numbers among one figure's
 // values over replicate runs (nulls are runs without it), and how many there were.
 nlohmann::json mean_and_spread(const std::vector<nlohmann::json>& values);
