@@ -15,7 +15,8 @@
 #   table3_large      Fig. 12: the same, 10 -> 30 cm
 #   froude_optimum    Fig. 14: optimal Fr 0.009 from a 2nd-order fit against log10 Fr
 #   regimes           Fig. 13: slipping at 1 rpm, rolling at 10-25 rpm, cascading at 50 rpm
-#   particle_size     Fig. 15A: smaller particles start at a larger RSD, even after the same revs
+#   particle_size     Fig. 15A: smaller particles start at a larger RSD, as uniform after the same
+#                     revolutions (each D/d's curves against the next's, by verify's criteria)
 # --only runs the rows named (the others keep their last result in OUT, if any).
 set -euo pipefail
 cd "$(dirname "$0")/.."

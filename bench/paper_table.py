@@ -104,7 +104,7 @@ def particle_size(name):
     for c in s["comparisons"]:
         lo, hi = c["diameter_ratios"]
         v = c["verdict"]
-        worst = criterion(v, "curve_max_distance") if v else None
+        worst = criterion({"verdict": v}, "curve_max_distance") if v else None
         got = (f"{v['words']}, max {num(worst['difference'])} / {num(worst['tolerance'])}"
                if v else "not compared: " + c["reason"])
         text += f"; D/d {lo:g} against {hi:g}: {got}"
