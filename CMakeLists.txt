@@ -38,6 +38,10 @@ if(SCALEUP_SANITIZE)
   list(PREPEND scaleup_sanitizer_flags -fsanitize=address,undefined,float-cast-overflow)
   add_compile_options(${scaleup_sanitizer_flags})
   add_link_options(${scaleup_sanitizer_flags})
+  # Linked at fixed addresses: a sanitized executable carries about 2 million pointers in its
+  # checks' static data, which the loader of a position-independent one relocates at every start
+  # (0.30 s for `scaleup --version`, 0.17 s without), and the suite starts about a thousand.
+  add_link_options(-no-pie)
 endif()
 # Code that is never a run's hot part (test code, Catch's main, the command layer) builds at -O0
 # under the sanitizers: CLI11, Catch2 and the JSON library make it twice as slow to compile at
