@@ -20,13 +20,14 @@ def num(x, f="{:.3g}"):
     return "-" if x is None else f.format(x)
 
 
-def criterion(report, name):
-    return next(c for c in report["verdict"]["criteria"] if c["name"] == name)
+def criterion(verdict, name):
+    return next(c for c in verdict["criteria"] if c["name"] == name)
 
 
 def collapse_figures(r):
     """The verdict and the curve figures it rests on."""
-    rms, worst = criterion(r, "curve_rms_distance"), criterion(r, "curve_max_distance")
+    rms = criterion(r["verdict"], "curve_rms_distance")
+    worst = criterion(r["verdict"], "curve_max_distance")
     return (f"{r['verdict']['words']}: RMS {num(rms['difference'])} / {num(rms['tolerance'])}, "
             f"max {num(worst['difference'])} / {num(worst['tolerance'])}")
 
@@ -104,7 +105,7 @@ def particle_size(name):
     for c in s["comparisons"]:
         lo, hi = c["diameter_ratios"]
         v = c["verdict"]
-        worst = criterion({"verdict": v}, "curve_max_distance") if v else None
+        worst = criterion(v, "curve_max_distance") if v else None
         got = (f"{v['words']}, max {num(worst['difference'])} / {num(worst['tolerance'])}"
                if v else "not compared: " + c["reason"])
         text += f"; D/d {lo:g} against {hi:g}: {got}"

@@ -237,13 +237,15 @@ verify::ScaleRuns runs_of(std::size_t value, const std::vector<Point>& points,
 json size_comparisons(const SweepOptions& o, const std::vector<Point>& points,
                       const std::vector<RunResult>& results) {
   const std::size_t sizes = o.scales.size();
+  std::vector<verify::ScaleRuns> by_value;  // each point's runs, gathered once
+  for (std::size_t v = 0; v < o.diameter_ratios.size() * sizes; ++v)
+    by_value.push_back(runs_of(v, points, results));
   json out = json::array();
   for (std::size_t s = 0; s < sizes; ++s)
     for (std::size_t r = 0; r + 1 < o.diameter_ratios.size(); ++r) {
-      const verify::ScaleRuns a = runs_of(r * sizes + s, points, results),
-                              b = runs_of((r + 1) * sizes + s, points, results);
       std::string why;
-      const std::optional<json> verdict = verify::compare_runs(a, b, {}, why);
+      const std::optional<json> verdict = verify::compare_runs(
+          by_value[r * sizes + s], by_value[(r + 1) * sizes + s], {}, why);
       json pair = {{"scale", o.scales[s]},
                    {"diameter_ratios", {o.diameter_ratios[r], o.diameter_ratios[r + 1]}},
                    {"verdict", verdict ? *verdict : json()}};
