@@ -284,12 +284,11 @@ void run_verify(VerifyOptions o) {
   report["fidelity"] = to_json(fidelity);
   report["dem"] = to_json(dem_settings);
   report["calibration"] = calibration;
-  report["particle_size"] = {
-      {"mode", scales[0].built.particle_size_mode},
-      {"diameter_to_particle", {scales[0].built.description["diameter_to_particle"],
-                                scales[1].built.description["diameter_to_particle"]}},
-      {"finding", "Sec. 5.2: the RSD curves of different particle sizes overlap for D/d above "
-                  "about 10; below it particle size may affect the scale-up"}};
+  const json& lab_dd = scales[0].built.description["diameter_to_particle"];
+  const json& plant_dd = scales[1].built.description["diameter_to_particle"];
+  report["particle_size"] = {{"mode", scales[0].built.particle_size_mode},
+                             {"diameter_to_particle", {lab_dd, plant_dd}},
+                             {"finding", verify::particle_size_finding(lab_dd.get<double>(), plant_dd.get<double>())}};
   report["seeds"] = {{"base", o.seed}, {"rule", "replicate k runs seed base + k at every scale"}};
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report["timings"] = planned;

@@ -112,6 +112,7 @@ std::string verify_text(const json& r) {
                                             : std::string("off")) +
        "\n";
   if (!r["broken_groups"].empty()) t += "broken groups: " + r["broken_groups"].dump() + "\n";
+  t += "particle size: " + r["particle_size"]["finding"].get<std::string>() + "\n";
   for (const json& s : r["scales"]) {
     const json& sc = s["scene"];
     const json& sm = s["summary"];

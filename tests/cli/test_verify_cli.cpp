@@ -112,9 +112,9 @@ void check_files(const fs::path& d) {
     CHECK((band == "within" || band == "above" || band == "below"));
     CHECK(s["summary"].contains("revolutions_to_rsd_0.1"));
   }
-  // The same D/d at both scales, and the paper's finding cited.
+  // The same D/d at both scales, so the five groups alone are judged, and the report says so.
   CHECK(r["particle_size"]["diameter_to_particle"][0] == r["particle_size"]["diameter_to_particle"][1]);
-  CHECK(r["particle_size"]["finding"].get<std::string>().find("10") != std::string::npos);
+  CHECK(r["particle_size"]["finding"].get<std::string>().find("five groups alone") != std::string::npos);
   const std::string words = r["verdict"]["words"];
   CHECK((words == "collapse" || words == "no collapse"));
   CHECK(r["verdict"]["tolerance_from_replicates"] == true);
@@ -145,6 +145,7 @@ void check_files(const fs::path& d) {
   CHECK(v["options"]["target_rsd"] == 0.1);
   const std::string text = slurp(d / "report.txt");
   CHECK(text.find("verdict: ") != std::string::npos);
+  CHECK(text.find("particle size: both scales at D/d 16") != std::string::npos);
   CHECK(text.find("rsd_at_end_of_spray") != std::string::npos);
   CHECK(text.find("is the product the same") != std::string::npos);
 }

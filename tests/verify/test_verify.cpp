@@ -90,4 +90,18 @@ TEST_CASE("a verify plan is made without running, and what it cannot run is refu
   CHECK_THROWS_WITH(verify::plan_verify(r), Catch::Matchers::StartsWith("fillings = 0"));
 }
 
+TEST_CASE("the report says when the two scales differ in D/d, which the five groups do not keep") {
+  using Catch::Matchers::Contains;
+  // Coarse-grained to one D/d (within 10 %): the five groups alone are judged.
+  CHECK_THAT(verify::particle_size_finding(32.3, 32.3), Contains("five groups alone"));
+  CHECK_THAT(verify::particle_size_finding(32.3, 35.0), Contains("at D/d 32.3"));
+  // Table 2 at the real size: the plant has twice the lab's D/d, and the measured shift is cited.
+  const std::string real = verify::particle_size_finding(32.258, 64.516);
+  CHECK_THAT(real, Contains("2 x the lab's (64.5 against 32.3)"));
+  CHECK_THAT(real, Contains("266 to 311 revolutions"));
+  CHECK_THAT(real, Contains("--diameter-ratio"));
+  // A plant with smaller particles than the lab's (D/d lower) is named the same way.
+  CHECK_THAT(verify::particle_size_finding(40.0, 20.0), Contains("0.5 x the lab's"));
+}
+
 }  // namespace scaleup_verify_library

@@ -243,6 +243,10 @@ nlohmann::json mean_and_spread(const std::vector<nlohmann::json>& values);
 // "within", "above" or "below" the paper's 0.09-0.109 band.
 std::string against_paper_band(double rsd);
 
+// What the two scales' D/d (drum diameter / particle diameter) mean for the verdict: one
+// sentence for report.json's particle_size.finding and report.txt.
+std::string particle_size_finding(double lab_diameter_to_particle, double plant_diameter_to_particle);
+
 // Both scales of a design (scaling's design_plant or check_proposal) simulated and judged.
 struct VerifyRequest {
   DrumSetting lab, plant;
