@@ -53,6 +53,9 @@ TEST_CASE("scaling: Table 2: the small drum at scale 2 gives the large drum", "[
   CHECK(any_contains(d.warnings, "stated fill level 30.0 % but 1.70 kg fills 17.4 %"));
   CHECK(any_contains(d.notes, "liquid volume 1.010 L is 99.0 % of the pore volume 1.020 L"));
   CHECK_FALSE(any_contains(d.warnings, "liquid volume"));
+  // The same particles at twice the diameter: D/d doubles, which no group keeps, and the note
+  // says so with what verify measured.
+  CHECK(any_contains(d.notes, "D/d: lab 32.3, plant 64.5: not one of the five groups"));
 }
 
 TEST_CASE("scaling: Table 3: 12.7 rpm at 10 cm gives 8.98 rpm at 20 cm and 7.33 rpm at 30 cm",
