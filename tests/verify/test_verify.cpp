@@ -97,7 +97,8 @@ TEST_CASE("the report says when the two scales differ in D/d, which the five gro
   CHECK_THAT(verify::particle_size_finding(32.3, 35.0), Contains("at D/d 32.3"));
   // Table 2 at the real size: the plant has twice the lab's D/d, and the measured shift is cited.
   const std::string real = verify::particle_size_finding(32.258, 64.516);
-  CHECK_THAT(real, Contains("2 x the lab's (64.5 against 32.3)"));
+  CHECK_THAT(real, Contains("D/d: lab 32.3, plant 64.5"));
+  CHECK_THAT(real, Contains("the plant's is 2 x the lab's"));
   CHECK_THAT(real, Contains("266 to 311 revolutions"));
   CHECK_THAT(real, Contains("--diameter-ratio"));
   // A plant with smaller particles than the lab's (D/d lower) is named the same way.

@@ -11,8 +11,6 @@
 #include "design_parts.hpp"
 #include "format.hpp"
 
-#include <cmath>
-
 namespace scaleup {
 namespace {
 
@@ -142,17 +140,9 @@ Design design_plant(const DrumSetting& lab, const PlantRequest& request) {
            ? " (M Omega / Q ~ N^0; the paper compares scales by revolutions, Fig. 9B)"
            : " (M Omega / Q ~ N_L/N_D = " + fmt::sig(n_l / n_d, 3) +
                  " as Pi1 is not kept; the paper compares scales by revolutions, Fig. 9B)"));
-  // D/d is not a group (Sec. 2), and with the lab's particles it grows as N. The paper finds
-  // that particle size does not matter above D/d 10 (Sec. 5.2); scaleup's DEM finds a later RSD
-  // 0.1 when D/d doubles at Table 2's sizes (README, "D/d is a sixth group"), so the design says so.
-  const double lab_dd = d.lab_figures.diameter_to_particle, plant_dd = d.plant_figures.diameter_to_particle;
-  if (std::abs(std::log(plant_dd / lab_dd)) >= std::log(1.1))
-    d.notes.push_back("D/d: lab " + fmt::sig(lab_dd, 3) + ", plant " + fmt::sig(plant_dd, 3) +
-                      ": not one of the five groups; the paper finds particle size does not matter "
-                      "above D/d 10 (Sec. 5.2), scaleup's DEM finds a plant of twice the lab's D/d "
-                      "reaching RSD 0.1 about 17 % later with the same final RSD (README, \"D/d is a "
-                      "sixth group\"); scaleup verify shows it for this design, and verify "
-                      "--diameter-ratio the five groups alone");
+  if (auto note = diameter_to_particle_note(d.lab_figures.diameter_to_particle,
+                                             d.plant_figures.diameter_to_particle))
+    d.notes.push_back(*note);
   d.limit_proposals = detail::limit_proposals(d.plant, request.limits, d.warnings);
   return d;
 }

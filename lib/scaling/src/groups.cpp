@@ -1,5 +1,6 @@
 // The five dimensionless groups of Shen et al. (Sec. 2) and the figures derived from a setting.
 #include "scaleup/scaling.hpp"
+#include "format.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -85,6 +86,23 @@ DerivedFigures derived_figures(const DrumSetting& s) {
   f.pore_filling = s.liquid_volume_m3 / (s.material.pore_volume_m3_per_kg * s.mass_kg);
   f.diameter_to_particle = s.diameter_m / s.material.particle_diameter_m;
   return f;
+}
+
+// The paper finds that particle size does not matter above D/d 10 (Sec. 5.2, Fig. 15A); the
+// numbers quoted are scaleup's own, measured by halving d alone in Table 2's lab drum.
+std::optional<std::string> diameter_to_particle_note(double lab_diameter_to_particle,
+                                                     double plant_diameter_to_particle) {
+  const double ratio = plant_diameter_to_particle / lab_diameter_to_particle;
+  if (std::abs(std::log(ratio)) < std::log(1.1)) return std::nullopt;
+  return "D/d: lab " + fmt::sig(lab_diameter_to_particle, 3) + ", plant " +
+         fmt::sig(plant_diameter_to_particle, 3) + ": not one of the five groups, and the plant's is " +
+         fmt::sig(ratio, 3) +
+         " x the lab's. The paper finds that particle size does not matter above D/d 10 (Sec. 5.2); "
+         "scaleup's DEM finds that it does: in Table 2's lab drum, halving d alone (D/d 32 to 65) "
+         "moves RSD 0.1 from 266 to 311 revolutions (17 % later) and parts the curves by 0.055 at "
+         "25 % of the spray, with the same final RSD (README, \"D/d is a sixth group\"). scaleup "
+         "verify shows it for a design, and verify --diameter-ratio runs both scales at one D/d to "
+         "judge the five groups alone";
 }
 
 }  // namespace scaleup

@@ -141,26 +141,12 @@ std::string against_paper_band(double rsd) {
   return rsd < paper_rsd_low ? "below" : rsd > paper_rsd_high ? "above" : "within";
 }
 
-// D/d is not one of the five groups (Sec. 2): at the real size a plant of N times the lab's
-// diameter has N times its D/d, and the paper finds the curves of different particle sizes
-// overlapping above D/d 10 (Sec. 5.2, Fig. 15A). This DEM does not, at Table 2's D/d; the numbers
-// quoted are measured (README, "D/d is a sixth group").
 std::string particle_size_finding(double lab_diameter_to_particle, double plant_diameter_to_particle) {
-  const double ratio = plant_diameter_to_particle / lab_diameter_to_particle;
-  char b[768];
-  if (std::abs(std::log(ratio)) < std::log(1.1)) {
-    std::snprintf(b, sizeof b, "both scales at D/d %.3g: the verdict judges the five groups alone",
-                  lab_diameter_to_particle);
-  } else {
-    std::snprintf(b, sizeof b,
-                  "the plant's D/d is %.3g x the lab's (%.3g against %.3g), and D/d is not one of the "
-                  "five groups. The paper finds that particle size does not matter above D/d 10 "
-                  "(Sec. 5.2); this DEM finds that it does: in Table 2's lab drum, halving d alone "
-                  "(D/d 32 to 65) moves RSD 0.1 from 266 to 311 revolutions and parts the curves by "
-                  "0.055 at 25 %% of the spray. --diameter-ratio runs both scales at one D/d to judge "
-                  "the five groups alone",
-                  ratio, plant_diameter_to_particle, lab_diameter_to_particle);
-  }
+  if (auto note = diameter_to_particle_note(lab_diameter_to_particle, plant_diameter_to_particle))
+    return *note;
+  char b[96];
+  std::snprintf(b, sizeof b, "both scales at D/d %.3g: the verdict judges the five groups alone",
+                lab_diameter_to_particle);
   return b;
 }
 

@@ -183,6 +183,11 @@ struct DerivedFigures {
       liquid_to_load_m3_per_kg, pore_filling, diameter_to_particle;
 };
 DerivedFigures derived_figures(const DrumSetting& setting);
+// D/d (drum / particle diameter) is no group of Sec. 2, and with the lab's particles it grows as
+// N. nullopt when the two scales' D/d agree within 10 %; else what differs and what scaleup's DEM
+// measured it to do (README, "D/d is a sixth group"): the note of both design and verify.
+std::optional<std::string> diameter_to_particle_note(double lab_diameter_to_particle,
+                                                     double plant_diameter_to_particle);
 
 // Transverse bed motion by Fr after Mellmann (2001), Powder Technol. 118:251-270, Table 1.
 enum class Regime { slumping, rolling, cascading, cataracting, centrifuging };
