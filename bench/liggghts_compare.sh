@@ -7,7 +7,8 @@
 # rolling model (rolling_model cdt) for the timings and the cdt angle, and its default EDEM type A
 # for a second angle.
 #
-#   bench/liggghts_compare.sh [--steps N] [--rounds K] [--revolutions R] [--no-angles] [--build DIR] [--work DIR]
+#   bench/liggghts_compare.sh [--steps N] [--rounds K] [--revolutions R] [--no-angles] [--normal-model M]
+#                             [--build DIR] [--work DIR]
 #
 # --steps N        steps timed after settling and 0.3 s of rotation (default 4000, as bench_slice)
 # --rounds K       throughput rounds, each LIGGGHTS on 1 core, on 2 ranks, then scaleup (default 1)
@@ -15,6 +16,9 @@
 #                  last revolution, or over the second half of the run when R <= 1
 # --no-angles      throughput only; the angle runs take most of the time
 # --no-throughput  angles only (a loaded machine may run the two halves side by side)
+# --normal-model M hertz_edem (the scene's, default) or hertz_no_tension, in both codes (the deck
+#                  carries it as LIGGGHTS' limitForce on, with the restitution that gives its
+#                  damping scaleup's)
 # --build DIR   scaleup's CMake build directory (default: build; configured Release if missing)
 # --work DIR    where the runs go (default: DIR/liggghts_compare, emptied first)
 #
@@ -33,6 +37,7 @@ angles=1
 throughput=1
 build=build
 work=
+normal_model=hertz_edem
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps=$2; shift 2 ;;
@@ -40,11 +45,18 @@ while [ $# -gt 0 ]; do
     --revolutions) revolutions=$2; shift 2 ;;
     --no-angles) angles=0; shift ;;
     --no-throughput) throughput=0; shift ;;
+    --normal-model) normal_model=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
-    *) echo "usage: $0 [--steps N] [--rounds K] [--revolutions R] [--no-angles] [--no-throughput] [--build DIR] [--work DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--steps N] [--rounds K] [--revolutions R] [--no-angles] [--no-throughput] [--normal-model M] [--build DIR] [--work DIR]" >&2; exit 2 ;;
   esac
 done
+case "$normal_model" in hertz_edem | hertz_no_tension) ;; *) echo "--normal-model: expected hertz_edem or hertz_no_tension, got '$normal_model'" >&2; exit 2 ;; esac
+# bench_slice runs the scene's hertz_edem; the throughput compares that only.
+if [ "$normal_model" != hertz_edem ] && [ "$throughput" = 1 ]; then
+  echo "--normal-model $normal_model: angles only (add --no-throughput)" >&2
+  exit 2
+fi
 scene=data/experiments/scenes/table3_small_slice.json
 work=${work:-$build/liggghts_compare}
 
@@ -71,11 +83,12 @@ echo "load average at the start: $(load)"
 # The slice with the run's length and settle time (both codes settle at most 0.5 s), in each
 # rolling model.
 variant() {  # MODEL OUT.json
-  python3 - "$scene" "$1" "$revolutions" "$2" <<'PY'
+  python3 - "$scene" "$1" "$revolutions" "$2" "$normal_model" <<'PY'
 import json, sys
-scene, model, revolutions, out = sys.argv[1:]
+scene, model, revolutions, out, normal = sys.argv[1:]
 s = json.load(open(scene))
 s["rolling_model"] = model
+s["normal_model"] = normal
 s["run"] = {"settle": "0.5 s", "revolutions": float(revolutions)}
 json.dump(s, open(out, "w"), indent=1)
 PY
@@ -168,7 +181,8 @@ if [ "$angles" = 1 ]; then
   cat <<EOF
 whole $revolutions-revolution runs on 2 cores: LIGGGHTS $(mps "$lg_long") (all its runs, with dumps),
   scaleup $(mps "$su_long") (scaleup simulate, cdt, settling included)
-dynamic angle of repose, $revolutions revolutions, mean of the last $span revolution (scaleup's observer on all):
+dynamic angle of repose, $revolutions revolutions, mean of the last $span revolution (scaleup's observer on all),
+normal model $normal_model:
   LIGGGHTS 3.8 (cdt)      $lg_angle
   scaleup, cdt            $su_angle
   scaleup, EDEM type A    $sa_angle

@@ -73,7 +73,8 @@ constexpr const char* differences = R"(#
 # Same mechanics as scaleup's lib/dem, with these known differences:
 # - Contact law: LIGGGHTS' hertz model has EDEM's forms, as scaleup: S_n = 2 E* sqrt(R* delta),
 #   S_t = 8 G* sqrt(R* delta), gamma = -2 sqrt(5/6) beta sqrt(S m*), beta = ln e / sqrt(ln^2 e +
-#   pi^2), normal force not clamped at zero; 1/E*, 1/G* from E, nu per type (Eqs. 4 and 9).
+#   pi^2); 1/E*, 1/G* from E, nu per type (Eqs. 4 and 9). Normal force not clamped at zero
+#   (normal_model hertz_edem), or clamped by limitForce on (hertz_no_tension; see below).
 # - Normal damping: scaleup evaluates it at the normal velocity predicted for the end of the step,
 #   LIGGGHTS at velocity Verlet's half-step velocity: a small difference, largest at low e.
 # - Sliding: LIGGGHTS caps the tangential spring alone at mu_s F_n and drops the tangential
@@ -123,6 +124,18 @@ double rolling_pp(const dem::Scene& s, RollingTransfer how) {
                                         : s.particle.rolling_friction;
 }
 
+// LIGGGHTS' limitForce clamps F_n at zero and keeps EDEM's damping of the e it is given, so a
+// no-tension deck gives it the e' whose EDEM damping is scaleup's re-solved one: then both
+// measure e.
+double no_tension_restitution(double e, const char* key) {
+  const double equivalent = dem::edem_equivalent_restitution(e, dem::NormalModel::hertz_no_tension);
+  if (!(equivalent > 0.0))
+    throw InputError(deck_printf("%s = %.4g with normal_model hertz_no_tension: its damping is more "
+                                 "than EDEM's form gives at any restitution, so LIGGGHTS cannot run it",
+                                 key, e));
+  return equivalent;
+}
+
 void materials(std::string& deck, const dem::Scene& s, RollingTransfer how) {
   const dem::Material& p = s.particle;
   const dem::Material& w = s.wall;
@@ -144,7 +157,16 @@ void materials(std::string& deck, const dem::Scene& s, RollingTransfer how) {
                name, pp, pw, pw, pw),
         why);
   };
-  pairs("coefficientRestitution", p.restitution, w.restitution, "material/wall.restitution");
+  if (s.normal_model == dem::NormalModel::hertz_no_tension) {
+    const double ep = no_tension_restitution(p.restitution, "material.restitution");
+    const double ew = no_tension_restitution(w.restitution, "wall.restitution");
+    pairs("coefficientRestitution", ep, ew,
+          deck_printf("hertz_no_tension: EDEM's damping of these is scaleup's re-solved damping for "
+                      "material/wall.restitution %.4g / %.4g (see header)",
+                      p.restitution, w.restitution).c_str());
+  } else {
+    pairs("coefficientRestitution", p.restitution, w.restitution, "material/wall.restitution");
+  }
   pairs("coefficientFriction", p.static_friction, w.static_friction,
         "material/wall.static_friction");
   pairs("coefficientRollingFriction", rolling_pp(s, how), w.rolling_friction,
@@ -321,8 +343,12 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
   deck += "\n";
   materials(deck, s, o.rolling);
   deck += "\n";
-  add(deck, std::string("pair_style gran model hertz tangential history rolling_friction ") + liggghts_rolling(s),
-      std::string("Hertz-Mindlin no-slip (EDEM form), ") + liggghts_rolling(s) + " rolling: see header");
+  const bool no_tension = s.normal_model == dem::NormalModel::hertz_no_tension;
+  const std::string clamp = no_tension ? " limitForce on" : "";
+  add(deck,
+      std::string("pair_style gran model hertz tangential history rolling_friction ") + liggghts_rolling(s) + clamp,
+      std::string("Hertz-Mindlin no-slip (EDEM form") + (no_tension ? ", F_n >= 0" : "") + "), " +
+          liggghts_rolling(s) + " rolling: see header");
   add(deck, "pair_coeff * *");
   add(deck, deck_printf("timestep %.10g", dt),
       s.time_step_s ? "time_step.seconds"
@@ -336,7 +362,7 @@ std::string liggghts_deck(const dem::Scene& s, const DrumMesh& mesh, const DeckO
                     : "the drum cylinder, wall material");
   add(deck,
       std::string("fix walls all wall/gran model hertz tangential history rolling_friction ") +
-          liggghts_rolling(s) + " mesh n_meshes 1 meshes drum");
+          liggghts_rolling(s) + " mesh n_meshes 1 meshes drum" + clamp);
   deck += "\n";
   insertion(deck, s, mesh, count);
   add(deck, "fix integr all nve/sphere", "velocity Verlet, as scaleup");

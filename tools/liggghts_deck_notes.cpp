@@ -63,6 +63,14 @@ std::vector<std::string> deck_omissions(const dem::Scene& s, const DeckOptions& 
                          "9 constant sizes over mean +- 3 std (LIGGGHTS-PUBLIC templates take a "
                          "constant radius)",
                          d.mean_m * 1e3, d.std_m * 1e3));
+  if (s.normal_model == dem::NormalModel::hertz_no_tension)
+    out.push_back(deck_printf(
+        "normal_model hertz_no_tension: carried as limitForce on with coefficientRestitution %.4g "
+        "(particle) and %.4g (wall), whose EDEM damping is scaleup's re-solved one; LIGGGHTS' "
+        "tangential damping follows those too, scaleup's follows %.4g and %.4g",
+        dem::edem_equivalent_restitution(s.particle.restitution, s.normal_model),
+        dem::edem_equivalent_restitution(s.wall.restitution, s.normal_model), s.particle.restitution,
+        s.wall.restitution));
   const dem::RollingModelNames rolling = dem::rolling_model_names(s.rolling_model);
   if (!rolling.liggghts_runs_it)  // type A, the one model LIGGGHTS lacks
     out.push_back("rolling_model " + std::string(rolling.scene_key) + " (EDEM type A): approximated by LIGGGHTS' " +

@@ -375,4 +375,30 @@ TEST_CASE("export liggghts: an epsd2 scene writes rolling_friction epsd2 and kee
         std::vector<double>{mu_r, mu_r, mu_r, mu_r});
 }
 
+TEST_CASE("export liggghts: a no-tension scene clamps with limitForce, at the restitution of its damping",
+          "[export]") {
+  nlohmann::json scene = nlohmann::json::parse(slurp(slice));
+  const double e = scene["material"]["restitution"].get<double>();
+  const fs::path plain = scratch_dir() / "edem";
+  REQUIRE(run_scaleup({"export", "liggghts", slice, "--out", plain.string()}).exit_code == 0);
+  CHECK_THAT(slurp(plain / "in.drum"), !Catch::Contains("limitForce on #"));
+
+  scene["normal_model"] = "hertz_no_tension";
+  const fs::path dir = scratch_dir() / "no_tension";
+  const Run r = run_scaleup({"export", "liggghts", write_scene("no_tension.json", scene).string(), "--out",
+                             dir.string()});
+  REQUIRE(r.exit_code == 0);
+  const std::string deck = slurp(dir / "in.drum");
+  CHECK_THAT(deck, Catch::Contains("pair_style gran model hertz tangential history rolling_friction cdt limitForce on"));
+  CHECK_THAT(deck, Catch::Contains("meshes drum limitForce on"));
+  // The clamp keeps EDEM's damping of the e it is given, so the deck gives less than e: the
+  // re-solved damping at e = 0.5 is 18 % above EDEM's, which e' = 0.436 has.
+  const std::vector<double> given = numbers_after(
+      deck, "fix m_coefficientRestitution all property/global coefficientRestitution peratomtypepair 2");
+  REQUIRE(given.size() == 4);
+  for (double ep : given) CHECK(ep == Approx(0.4363).margin(5e-4));
+  CHECK(e == 0.5);
+  CHECK_THAT(r.err, Catch::Contains("normal_model hertz_no_tension"));
+}
+
 }  // namespace scaleup_export_cli

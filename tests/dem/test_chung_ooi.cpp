@@ -100,6 +100,25 @@ TEST_CASE("the damping constants give the restitution asked for, integrated once
   CHECK(normal_damping(1.0, NormalModel::hertz_no_tension) == 0.0);
 }
 
+TEST_CASE("the restitution LIGGGHTS' limitForce is given carries the no-tension damping", "[dem][chung_ooi]") {
+  // export liggghts gives a clamped deck e', whose EDEM damping -2 sqrt(5/6) beta(e') must be the
+  // damping solved for e with the clamp; where no e' in (0, 1) has it, 0.
+  for (double e : restitutions) {
+    INFO("e = " << e);
+    CHECK(edem_equivalent_restitution(e, NormalModel::hertz_edem) == e);
+    const double ep = edem_equivalent_restitution(e, NormalModel::hertz_no_tension);
+    const double solved = normal_damping(e, NormalModel::hertz_no_tension);
+    if (solved < 2.0 * std::sqrt(5.0 / 6.0)) {
+      REQUIRE(ep > 0.0);
+      CHECK(ep < e);
+      CHECK(normal_damping(ep, NormalModel::hertz_edem) == Approx(solved).epsilon(1e-12));
+    } else {
+      CHECK(ep == 0.0);
+    }
+  }
+  CHECK(edem_equivalent_restitution(1.0, NormalModel::hertz_no_tension) == 1.0);
+}
+
 namespace {
 
 // Test 3 at one restitution: the speed ratio of a sphere rebounding from the plane (or of two

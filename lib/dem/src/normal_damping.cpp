@@ -138,6 +138,15 @@ double normal_damping(double restitution, NormalModel model) {
   return damping;
 }
 
+double edem_equivalent_restitution(double restitution, NormalModel model) {
+  if (model == NormalModel::hertz_edem) return restitution;
+  // -2 sqrt(5/6) beta = damping, and ln e = pi beta / sqrt(1 - beta^2) inverts beta(e).
+  const double beta = -normal_damping(restitution, model) / (2.0 * std::sqrt(5.0 / 6.0));
+  // beta -> -1 is e' -> 0: past it no e' gives this damping (0 says so).
+  if (!(beta > -1.0)) return 0.0;
+  return beta < 0.0 ? std::exp(M_PI * beta / std::sqrt(1.0 - beta * beta)) : restitution;
+}
+
 ContactConstants contact_constants(const Material& a, const Material& b, NormalModel model) {
   ContactConstants c{};
   c.modulus = effective_modulus_pa(a, b);

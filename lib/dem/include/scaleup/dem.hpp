@@ -224,6 +224,12 @@ double max_rayleigh_fraction_for(double restitution);
 // 0.33, 1.78 at 0.05 against 0.63): 0.47 T_R at e = 0.5, 0.31 at 0.3, 0.11 at 0.1, 0.05 at 0.05.
 double max_rayleigh_fraction_for(double restitution, NormalModel model);
 
+// The restitution e' for which EDEM's damping, -2 sqrt(5/6) beta(e'), is the normal damping that
+// `model` uses for restitution e: e itself for hertz_edem, lower for hertz_no_tension (its damping
+// is solved for e with the clamp). A code that clamps without re-solving, LIGGGHTS' limitForce,
+// measures e when given e' (scaleup export liggghts).
+double edem_equivalent_restitution(double restitution, NormalModel model);
+
 struct TimeStepPlan {
   double rayleigh_time_s;       // pi R sqrt(rho/G) / (0.1631 nu + 0.8766), smallest particle
   double time_step_s;
