@@ -131,11 +131,13 @@ FreeSurface fit_free_surface(const Simulation::Impl& s, const std::vector<int>& 
   f.intercept_m = line.coefficients[0];
   f.slope = line.coefficients[1];
   f.slope_error = std::sqrt(line.covariance(1, 1));
-  // bend = |atan(u1) - atan(u0)|, u = c1 + 2 c2 x at the ends; its error from the covariance of
-  // (c1, c2) through the gradient of that difference.
+  // bend = atan(u1) - atan(u0), u = c1 + 2 c2 x at the ends; its error from the covariance of
+  // (c1, c2) through the gradient of that difference. Signed, with the sign of c2 (a mirror image
+  // of the drum keeps it), so that the rough top's scatter averages out over samples where the
+  // mean of |bend| would keep it: 8 degrees for a flat surface whose fits scatter by 10.
   const double c1 = quad.coefficients[1], c2 = quad.coefficients[2];
   const double x0 = cx.front(), x1 = cx.back(), u0 = c1 + 2.0 * c2 * x0, u1 = c1 + 2.0 * c2 * x1;
-  f.bend_rad = std::abs(std::atan(u1) - std::atan(u0));
+  f.bend_rad = std::atan(u1) - std::atan(u0);
   const Eigen::Vector2d g(1.0 / (1.0 + u1 * u1) - 1.0 / (1.0 + u0 * u0),
                           2.0 * x1 / (1.0 + u1 * u1) - 2.0 * x0 / (1.0 + u0 * u0));
   f.bend_error_rad = std::sqrt(std::max(0.0, g.dot(quad.covariance.block<2, 2>(1, 1) * g)));
@@ -192,17 +194,44 @@ Observables observe(const Simulation& sim) {
   return o;
 }
 
+namespace {
+
+// The standard error of the samples' mean bend `mean`: one sample's scatter, the larger of the
+// fits' RMS error `fit_error` and the samples' standard deviation, over sqrt(N_eff), N_eff = N (1 -
+// r1) / (1 + r1) for a positive lag-1 autocorrelation r1 of consecutive samples.
+double mean_bend_error(const std::vector<Observables>& samples, double mean, double fit_error) {
+  std::vector<double> b;
+  for (const Observables& o : samples)
+    if (o.surface_fitted) b.push_back(o.surface_bend_deg);
+  if (b.empty()) return 0.0;
+  double var = 0.0, lag = 0.0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    var += (b[k] - mean) * (b[k] - mean);
+    if (k > 0) lag += (b[k] - mean) * (b[k - 1] - mean);
+  }
+  const double n = static_cast<double>(b.size());
+  const double r1 = var > 0.0 ? std::clamp(lag / var, 0.0, 0.99) : 0.0;
+  const double n_eff = std::max(1.0, n * (1.0 - r1) / (1.0 + r1));
+  const double spread = n > 1 ? std::sqrt(var / (n - 1)) : 0.0;
+  return std::max(fit_error, spread) / std::sqrt(n_eff);
+}
+
+}  // namespace
+
 std::string judge_regime(const std::vector<Observables>& samples, double froude) {
   // Criteria (this project's, stated in the README): centrifuging when more than 30 % of the bed
-  // rides above the axis; cataracting when more than 5 % is airborne; static when nothing moves;
-  // slipping when wall-touching particles lag the wall by more than half its speed; slumping when
+  // rides above the axis; cataracting when more than 5 % is airborne; slipping when
+  // wall-touching particles lag the wall by more than half its speed (a bed at rest in a turning
+  // drum among them); static when nothing moves (or the drum stands); slumping when
   // the surface angle swings by more than 3 degrees (standard deviation) between samples;
-  // cascading when the surface bends by more than 10 degrees; rolling otherwise. A swing or a
-  // bend must also exceed twice what the fits scatter by themselves (the samples' RMS standard
-  // error): the top of a bed of a few hundred spheres is rough. Measured at 10 rpm in a 20 cm
-  // slice (`scaleup simulate`, summary angle_fit_error_deg and bend_fit_error_deg): at D/d 16
-  // the fits scatter by 5.2 degrees in angle and 41 in bend (the samples' angle std 5.7, which
-  // the 3-degree test alone called slumping); at D/d 32 by 1.1 and 7.6 (std 1.2).
+  // cascading when the surface's mean bend is more than 10 degrees; rolling otherwise. A swing
+  // must also exceed twice what one fit scatters by itself (the samples' RMS standard error): the
+  // top of a bed of a few hundred spheres is rough. Measured at 10 rpm in a 20 cm slice
+  // (`scaleup simulate`, summary angle_fit_error_deg and bend_fit_error_deg): at D/d 16 the fits
+  // scatter by 5.2 degrees in angle and 41 in bend (the samples' angle std 5.7, which the
+  // 3-degree test alone called slumping); at D/d 32 by 1.1 and 8.0 (std 1.5). The bend is a
+  // property of the mean surface, not of one sample's, so the mean must exceed twice its own
+  // standard error (mean_bend_error; N_eff after Bayley & Hammersley 1946).
   if (samples.empty()) return "unknown";
   auto mean = [&](auto field) {
     double sum = 0.0;
@@ -230,11 +259,12 @@ std::string judge_regime(const std::vector<Observables>& samples, double froude)
   const double angle_std = fitted > 1 ? std::sqrt(var / (fitted - 1)) : 0.0;
   if (mean([](const Observables& o) { return o.upper_half_fraction; }) > 0.3) return "centrifuging";
   if (mean([](const Observables& o) { return o.airborne_fraction; }) > 0.05) return "cataracting";
-  if (froude <= 0.0 || mean([](const Observables& o) { return o.mean_speed_m_per_s; }) < 1e-4)
-    return "static";
+  // A bed at rest in a turning drum is the wall sliding under it: slipping, not static.
+  if (froude <= 0.0) return "static";
   if (mean([](const Observables& o) { return o.wall_slip_ratio; }) > 0.5) return "slipping";
+  if (mean([](const Observables& o) { return o.mean_speed_m_per_s; }) < 1e-4) return "static";
   if (angle_std > std::max(3.0, 2.0 * angle_noise)) return "slumping";
-  if (bend > std::max(10.0, 2.0 * bend_noise)) return "cascading";
+  if (std::abs(bend) > std::max(10.0, 2.0 * mean_bend_error(samples, bend, bend_noise))) return "cascading";
   return "rolling";
 }
 

@@ -272,7 +272,8 @@ inline constexpr double max_overlap_fraction = 0.25;  // of the smaller radius o
 
 struct Observables {
   double angle_of_repose_deg;    // dynamic angle of the free surface (cross-section fit)
-  double surface_bend_deg;       // slope change across the surface (quadratic fit); 0 = flat
+  double surface_bend_deg;       // slope change across the surface (quadratic fit): right end's
+                                 // inclination minus the left's, > 0 for a hollow; 0 = flat
   // Standard errors of those two fits: how far the rough top of a few hundred spheres lets them
   // scatter by themselves (judge_regime holds a swing or a bend to them).
   double angle_error_deg;
