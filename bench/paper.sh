@@ -15,6 +15,8 @@
 #   table3_large      Fig. 12: the same, 10 -> 30 cm
 #   froude_optimum    Fig. 14: optimal Fr 0.009 from a 2nd-order fit against log10 Fr
 #   regimes           Fig. 13: slipping at 1 rpm, rolling at 10-25 rpm, cascading at 50 rpm
+#                     (bench/regimes.sh on the same slice, mechanics only, at the particles'
+#                     wall friction 0.8 and at 0.45; --quick: 10 and 50 rpm at 0.8)
 #   particle_size     Fig. 15A: smaller particles start at a larger RSD, as uniform after the same
 #                     revolutions (each D/d's curves against the next's, by verify's criteria)
 # --only runs the rows named (the others keep their last result in OUT, if any).
@@ -44,12 +46,16 @@ if [ "$quick" = 1 ]; then
   coarse=(--diameter-ratio 16)
   fillings=(--replicates 1)
   rpm=1,10,25,50
+  regime_rpm="10 50"
+  regime_walls="0.8"
   ratios=10,16
   size_replicates=2
 else
   coarse=()
   fillings=()
   rpm=1,5,10,15,20,25,50
+  regime_rpm="1 5 10 15 20 25 50"
+  regime_walls="0.8 0.45"
   ratios=10,16,24
   size_replicates=3
 fi
@@ -59,24 +65,21 @@ rows=("table2_collapse|verify $data/table2_lab.json --scale 2 ${coarse[*]} ${fil
       "table3_medium|verify $data/table3_small_to_medium.json ${coarse[*]} ${fillings[*]}"
       "table3_large|verify $data/table3_small_to_large.json ${coarse[*]} ${fillings[*]}"
       "froude_optimum|$froude_cmd"
-      "regimes|$froude_cmd"
+      "regimes|bench/regimes.sh --rpm \"$regime_rpm\" --wall-friction \"$regime_walls\""
       "particle_size|sweep size $data/table3_small_slice_lab.json --diameter-ratios $ratios --scales 1 --replicates $size_replicates")
 
 for r in "${rows[@]}"; do
   IFS='|' read -r name cmd <<<"$r"
   if [ -n "$only" ] && [[ ",$only," != *",$name,"* ]]; then continue; fi
-  if [ "$name" = regimes ] && [ -f "$out/froude_optimum/sweep.json" ] && \
-     [ "$(cat "$out/froude_optimum.command" 2>/dev/null)" = "$cmd" ]; then
-    cp "$out/froude_optimum.wall" "$out/regimes.wall"  # the same sweep: read, not rerun
-    rm -rf "$out/regimes" && cp -r "$out/froude_optimum" "$out/regimes"
-    echo "$cmd" >"$out/regimes.command"
-    continue
-  fi
-  echo "== $name: scaleup $cmd (load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
+  echo "== $name: ${cmd/#bench/bash bench}$([[ $cmd == bench/* ]] || echo " (scaleup)") (load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
   rm -rf "${out:?}/$name"
   start=$(date +%s)
-  # shellcheck disable=SC2086
-  "$scaleup" $cmd --out "$out/$name" >"$out/$name.stdout"
+  if [ "$name" = regimes ]; then
+    bash bench/regimes.sh --rpm "$regime_rpm" --wall-friction "$regime_walls" --build "$build" --out "$out/$name" >"$out/$name.stdout"
+  else
+    # shellcheck disable=SC2086
+    "$scaleup" $cmd --out "$out/$name" >"$out/$name.stdout"
+  fi
   echo $(($(date +%s) - start)) >"$out/$name.wall"
   echo "$cmd" >"$out/$name.command"
 done

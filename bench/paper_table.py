@@ -1,9 +1,10 @@
 """The table of bench/paper.sh: each claim of Shen et al. against scaleup's figure, read from the
-reports the rows wrote (verify's report.json, sweep's sweep.json). A row whose run is missing is
+reports the rows wrote (verify's report.json, sweep's sweep.json, regimes.sh's summaries). A row whose run is missing is
 listed as not run. Writes OUT/paper.json and prints the table.
 
     python3 bench/paper_table.py OUT COMMIT QUICK
 """
+import glob
 import json
 import os
 import sys
@@ -80,15 +81,26 @@ def froude_optimum(name):
 
 
 def regimes(name):
-    s = load(name, "sweep.json")
-    if not s:
+    # bench/regimes.sh's runs, one directory per speed and wall friction. The paper gives no wall
+    # friction: each one run is listed, and the row agrees where one of them gives Fig. 13's.
+    runs = sorted(glob.glob(os.path.join(out, name, "rpm*_wall*", "summary.json")))
+    if not runs:
         return None
-    seen = {p["rpm"]: p["regime"] for p in s["points"]}
+    by_wall = {}
+    for path in runs:
+        d = json.load(open(path))
+        wall = d["scene"]["wall"]["static_friction"]
+        by_wall.setdefault(wall, {})[round(d["speed_rpm"], 3)] = d["regime"]
     expected = {1: "slipping", 10: "rolling", 15: "rolling", 20: "rolling", 25: "rolling",
                 50: "cascading"}
-    text = ", ".join(f"{rpm:g} rpm {regime}" for rpm, regime in seen.items())
-    agree = all(seen[r] == e for r, e in expected.items() if r in seen)
-    return text, agree
+    parts, agree = [], False
+    for wall, seen in sorted(by_wall.items(), reverse=True):
+        seen = dict(sorted(seen.items()))
+        matches = all(seen[r] == e for r, e in expected.items() if r in seen)
+        agree = agree or matches
+        parts.append(f"mu_w {wall:g}: " + ", ".join(f"{rpm:g} rpm {regime}" for rpm, regime in seen.items()) +
+                     (" (Fig. 13's)" if matches else ""))
+    return "; ".join(parts), agree
 
 
 def particle_size(name):
@@ -131,6 +143,11 @@ rows = [
      "Fig. 15A", particle_size),
 ]
 
+def shell_command(cmd):
+    """A row's command as a user types it: a bench script through bash, the rest through scaleup."""
+    return ("bash " if cmd.startswith("bench/") else "scaleup ") + cmd
+
+
 table = []
 for name, claim, paper, read in rows:
     got = read(name)
@@ -141,7 +158,7 @@ for name, claim, paper, read in rows:
         "scaleup": got[0] if got else "not run",
         "agree": got[1] if got else None,
         "fidelity": "quick: D/d 16, one filling" if quick else "verify's default",
-        "command": "scaleup " + open(command).read().strip() if os.path.exists(command) else None,
+        "command": shell_command(open(command).read().strip()) if os.path.exists(command) else None,
         "wall_time_s": float(open(wall).read()) if os.path.exists(wall) else None,
     })
 

@@ -70,5 +70,12 @@ TEST_CASE("regime: a swing or a bend beyond its threshold and the fits' own scat
   for (Observables& o : slipping) o.wall_slip_ratio = 1.0, o.mean_speed_m_per_s = 0.0;
   CHECK(judge_regime(slipping, fr) == "slipping");
   CHECK(judge_regime(slipping, 0.0) == "static");
+  // Stick-slip: carried up with the wall, then sliding back as a whole in a third of the samples
+  // (measured at 1 rpm, mu_w 0.45, in Fig. 13's slice: mean lag 0.34); a tenth is not enough.
+  std::vector<Observables> stick_slip = samples(1.0, 3.0, 0.5, 1.0);
+  for (std::size_t k = 0; k < stick_slip.size(); ++k) stick_slip[k].wall_slip_ratio = k % 3 == 0 ? 1.0 : 0.05;
+  CHECK(judge_regime(stick_slip, fr) == "slipping");
+  for (std::size_t k = 0; k < stick_slip.size(); ++k) stick_slip[k].wall_slip_ratio = k % 10 == 0 ? 1.0 : 0.05;
+  CHECK(judge_regime(stick_slip, fr) == "rolling");
   CHECK(judge_regime(samples(1.0, 3.0, 0.5, 1.0), 0.0) == "static");
 }

@@ -221,8 +221,9 @@ double mean_bend_error(const std::vector<Observables>& samples, double mean, dou
 std::string judge_regime(const std::vector<Observables>& samples, double froude) {
   // Criteria (this project's, stated in the README): centrifuging when more than 30 % of the bed
   // rides above the axis; cataracting when more than 5 % is airborne; slipping when
-  // wall-touching particles lag the wall by more than half its speed (a bed at rest in a turning
-  // drum among them); static when nothing moves (or the drum stands); slumping when
+  // wall-touching particles lag the wall by more than half its speed, on average (a bed at rest
+  // in a turning drum among them) or in more than a quarter of the samples (stick-slip); static
+  // when nothing moves (or the drum stands); slumping when
   // the surface angle swings by more than 3 degrees (standard deviation) between samples;
   // cascading when the surface's mean bend is more than 10 degrees; rolling otherwise. A swing
   // must also exceed twice what one fit scatters by itself (the samples' RMS standard error): the
@@ -261,7 +262,12 @@ std::string judge_regime(const std::vector<Observables>& samples, double froude)
   if (mean([](const Observables& o) { return o.airborne_fraction; }) > 0.05) return "cataracting";
   // A bed at rest in a turning drum is the wall sliding under it: slipping, not static.
   if (froude <= 0.0) return "static";
-  if (mean([](const Observables& o) { return o.wall_slip_ratio; }) > 0.5) return "slipping";
+  // The paper's slipping at 1 rpm (Sec. 5.2): the bed "moved with the rotating wall up to a
+  // certain angle and then slid back as a whole", a stick-slip whose mean lag can stay below half.
+  const double slipping_samples =
+      mean([](const Observables& o) { return o.wall_slip_ratio > 0.5 ? 1.0 : 0.0; });
+  if (mean([](const Observables& o) { return o.wall_slip_ratio; }) > 0.5 || slipping_samples > 0.25)
+    return "slipping";
   if (mean([](const Observables& o) { return o.mean_speed_m_per_s; }) < 1e-4) return "static";
   if (angle_std > std::max(3.0, 2.0 * angle_noise)) return "slumping";
   if (std::abs(bend) > std::max(10.0, 2.0 * mean_bend_error(samples, bend, bend_noise))) return "cascading";
