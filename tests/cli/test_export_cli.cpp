@@ -399,6 +399,18 @@ TEST_CASE("export liggghts: a no-tension scene clamps with limitForce, at the re
   for (double ep : given) CHECK(ep == Approx(0.4363).margin(5e-4));
   CHECK(e == 0.5);
   CHECK_THAT(r.err, Catch::Contains("normal_model hertz_no_tension"));
+
+  // At e = 0.1 the re-solved damping (2.27) is past what EDEM's form gives at any e (2 sqrt(5/6)
+  // = 1.83): no deck can run it, and the export says so, writing nothing.
+  scene["material"]["restitution"] = 0.1;
+  scene["time_step"] = {{"rayleigh_fraction", 0.05}};
+  const fs::path refused_dir = scratch_dir() / "no_tension_refused";
+  const Run refused = run_scaleup({"export", "liggghts", write_scene("no_tension_low_e.json", scene).string(),
+                                   "--out", refused_dir.string()});
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.out.empty());
+  CHECK_THAT(refused.err, Catch::Contains("material.restitution = 0.1"));
+  CHECK(!fs::exists(refused_dir / "in.drum"));
 }
 
 }  // namespace scaleup_export_cli
