@@ -8,7 +8,7 @@
 #   bench/regimes.sh [--rpm "1 5 10 15 20 25 50"] [--wall-friction "0.8 0.4"] [--build DIR] [--out OUT]
 #
 # Each run turns 3 revolutions (1.5 at speeds below 2 rpm) and is judged on its last revolution's
-# 20 samples. About 20 minutes on two cores for the defaults, most of it at 1 rpm.
+# 20 samples. About 10 minutes on two cores for the defaults, a third of it at 1 rpm.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
