@@ -5,15 +5,17 @@
 # standard error) in one table, printed and written to OUT/regimes.txt. Mechanics only: the
 # regime is the bed's, the spray does not enter it.
 #
-#   bench/regimes.sh [--rpm "1 5 10 15 20 25 50"] [--wall-friction "0.8 0.4"] [--build DIR] [--out OUT]
+#   bench/regimes.sh [--rpm "1 5 10 15 20 25 50"] [--wall-friction "0.8 0.45"] [--build DIR] [--out OUT]
 #
 # Each run turns 3 revolutions (1.5 at speeds below 2 rpm) and is judged on its last revolution's
-# 20 samples. About 10 minutes on two cores for the defaults, a third of it at 1 rpm.
+# 20 samples. About 10 minutes on two cores for the defaults, a third of it at 1 rpm. The
+# paper gives no wall friction: 0.8 is the particles' own (scaleup's default wall), 0.45 the one at
+# which this slice shows every regime of Fig. 13 (README, "Regimes the kernel shows").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 rpms="1 5 10 15 20 25 50"
-walls="0.8 0.4"
+walls="0.8 0.45"
 build=build
 out=
 while [ $# -gt 0 ]; do
