@@ -71,11 +71,12 @@ rows=("table2_collapse|verify $data/table2_lab.json --scale 2 ${coarse[*]} ${fil
 for r in "${rows[@]}"; do
   IFS='|' read -r name cmd <<<"$r"
   if [ -n "$only" ] && [[ ",$only," != *",$name,"* ]]; then continue; fi
-  echo "== $name: ${cmd/#bench/bash bench}$([[ $cmd == bench/* ]] || echo " (scaleup)") (load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
+  echo "== $name: $cmd (load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
   rm -rf "${out:?}/$name"
   start=$(date +%s)
-  if [ "$name" = regimes ]; then
-    bash bench/regimes.sh --rpm "$regime_rpm" --wall-friction "$regime_walls" --build "$build" --out "$out/$name" >"$out/$name.stdout"
+  if [[ $cmd == bench/* ]]; then
+    # A bench script's row: its command as recorded, quotes and all, on this build.
+    eval "bash $cmd --build \"\$build\" --out \"\$out/\$name\"" >"$out/$name.stdout"
   else
     # shellcheck disable=SC2086
     "$scaleup" $cmd --out "$out/$name" >"$out/$name.stdout"

@@ -9,6 +9,8 @@ import json
 import os
 import sys
 
+from fig13 import paper_regime
+
 out, commit, quick = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
 
 
@@ -91,12 +93,10 @@ def regimes(name):
         d = json.load(open(path))
         wall = d["scene"]["wall"]["static_friction"]
         by_wall.setdefault(wall, {})[round(d["speed_rpm"], 3)] = d["regime"]
-    expected = {1: "slipping", 10: "rolling", 15: "rolling", 20: "rolling", 25: "rolling",
-                50: "cascading"}
     parts, agree = [], False
     for wall, seen in sorted(by_wall.items(), reverse=True):
         seen = dict(sorted(seen.items()))
-        matches = all(seen[r] == e for r, e in expected.items() if r in seen)
+        matches = all(paper_regime(r) in (None, regime) for r, regime in seen.items())
         agree = agree or matches
         parts.append(f"mu_w {wall:g}: " + ", ".join(f"{rpm:g} rpm {regime}" for rpm, regime in seen.items()) +
                      (" (Fig. 13's)" if matches else ""))

@@ -51,12 +51,12 @@ PY
   done
 done
 
-python3 - "$out" $walls -- $rpms <<'PY' | tee "$out/regimes.txt"
+PYTHONPATH=bench python3 - "$out" $walls -- $rpms <<'PY' | tee "$out/regimes.txt"
 import json, sys, os
+from fig13 import paper_regime
 out = sys.argv[1]
 split = sys.argv.index("--")
 walls, rpms = sys.argv[2:split], sys.argv[split + 1:]
-paper = {1: "slipping", 10: "rolling", 15: "rolling", 20: "rolling", 25: "rolling", 50: "cascading"}
 print("Fig. 13 slice, D = 20 cm, W = 8 cm, 6.2 mm (D/d 32), type A mu_r 0.1; last revolution's samples")
 print("%-6s %-5s %-9s %-10s %-11s %6s %14s %16s %6s %6s" % ("rpm", "mu_w", "Fr", "paper", "scaleup", "angle",
       "swing/fit deg", "bend/fit deg", "slip", "wall s"))
@@ -66,7 +66,7 @@ for wall in walls:
         d = json.load(open(os.path.join(run, "summary.json")))
         wall_s = open(os.path.join(run, "wall_s")).read().strip()
         print("%-6s %-5s %-9.2g %-10s %-11s %6.1f %6.2f / %5.2f %+7.1f / %5.1f %6.3f %6s" % (
-            rpm, wall, d["froude"], paper.get(int(float(rpm)), "-"), d["regime"], d["angle_of_repose_deg"],
+            rpm, wall, d["froude"], paper_regime(rpm) or "-", d["regime"], d["angle_of_repose_deg"],
             d["angle_of_repose_std_deg"], d["angle_fit_error_deg"], d["surface_bend_deg"], d["bend_fit_error_deg"],
             d["wall_slip_ratio"], wall_s))
 PY
