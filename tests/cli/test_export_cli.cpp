@@ -381,7 +381,10 @@ TEST_CASE("export liggghts: a no-tension scene clamps with limitForce, at the re
   const double e = scene["material"]["restitution"].get<double>();
   const fs::path plain = scratch_dir() / "edem";
   REQUIRE(run_scaleup({"export", "liggghts", slice, "--out", plain.string()}).exit_code == 0);
-  CHECK_THAT(slurp(plain / "in.drum"), !Catch::Contains("limitForce on #"));
+  // The header names limitForce for either model; neither command of an EDEM deck carries it.
+  const std::string plain_deck = slurp(plain / "in.drum");
+  CHECK_THAT(plain_deck, !Catch::Contains("cdt limitForce on"));
+  CHECK_THAT(plain_deck, !Catch::Contains("meshes drum limitForce on"));
 
   scene["normal_model"] = "hertz_no_tension";
   const fs::path dir = scratch_dir() / "no_tension";

@@ -98,9 +98,12 @@ double hertz_restitution(double damping, NormalModel model) {
   return 0.0;
 }
 
+// EDEM's normal damping per unit beta (paper Eq. 3): d_n = -2 sqrt(5/6) beta.
+const double edem_damping_per_beta = -2.0 * std::sqrt(5.0 / 6.0);
+
 double normal_damping(double restitution, NormalModel model) {
   const double e = std::min(restitution, 1.0);
-  if (model == NormalModel::hertz_edem) return -2.0 * std::sqrt(5.0 / 6.0) * restitution_beta(e);
+  if (model == NormalModel::hertz_edem) return edem_damping_per_beta * restitution_beta(e);
   if (!(e < 1.0)) return 0.0;
   // A scene asks for one or two restitutions, each three times at set-up (both pair types and the
   // time-step bound), and a solve takes 2-5 ms: solved once per value.
@@ -140,8 +143,8 @@ double normal_damping(double restitution, NormalModel model) {
 
 double edem_equivalent_restitution(double restitution, NormalModel model) {
   if (model == NormalModel::hertz_edem) return restitution;
-  // -2 sqrt(5/6) beta = damping, and ln e = pi beta / sqrt(1 - beta^2) inverts beta(e).
-  const double beta = -normal_damping(restitution, model) / (2.0 * std::sqrt(5.0 / 6.0));
+  // ln e = pi beta / sqrt(1 - beta^2) inverts beta(e).
+  const double beta = normal_damping(restitution, model) / edem_damping_per_beta;
   // beta -> -1 is e' -> 0: past it no e' gives this damping (0 says so).
   if (!(beta > -1.0)) return 0.0;
   return beta < 0.0 ? std::exp(M_PI * beta / std::sqrt(1.0 - beta * beta)) : restitution;
