@@ -3,6 +3,7 @@
 // settings against it, and DIR/fidelity.json and fidelity.svg with the table and Pareto front.
 #include "commands.hpp"
 #include "fidelity_bench.hpp"
+#include "fidelity_reference.hpp"
 #include "option_checks.hpp"
 #include "output_files.hpp"
 #include "run_progress.hpp"
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <numeric>
 #include <thread>
@@ -32,7 +34,8 @@ namespace {
 using nlohmann::json;
 
 struct BenchOptions {
-  std::string input_file, out_dir = "bench", settle;
+  std::string input_file, out_dir = "bench", settle, reference_file;
+  std::vector<std::string> knobs{"all"};
   double scale = 2.0;
   int replicates = 3, cores = 0;
   long seed = 1;
@@ -44,6 +47,48 @@ constexpr Limits plant_scale_limits{1, scale_limits.high, true, false, "", 1.0,
 
 constexpr const char* full_input = "data/experiments/fidelity_reference_lab.json";
 constexpr const char* quick_input = "data/experiments/fidelity_quick_lab.json";
+
+std::string utc_now_text() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return b;
+}
+
+// The command that gives the same runs, written from the options as they were taken.
+std::string command_text(const BenchOptions& o, double settle_s) {
+  char b[160];
+  std::snprintf(b, sizeof b, " --scale %.17g --replicates %d --seed %ld --settle \"%.10g s\"",
+                o.scale, o.replicates, o.seed, settle_s);
+  std::string knobs;
+  for (const std::string& k : o.knobs) knobs += (knobs.empty() ? "" : ",") + k;
+  return "scaleup bench fidelity " + o.input_file + b + (o.quick ? " --quick" : "") +
+         " --knobs " + knobs;
+}
+
+// --knobs: "all", "none", or knob names; InputError naming the option and the value otherwise.
+void check_knobs(const BenchOptions& o) {
+  std::string shown;
+  for (const std::string& k : o.knobs) shown += (shown.empty() ? "" : ",") + k;
+  const auto fail = [&](const std::string& why) {
+    throw InputError("--knobs = \"" + input_excerpt(shown, 80) + "\": " + why);
+  };
+  if (o.knobs.empty()) fail("name at least one knob, all or none");
+  const std::vector<std::string>& names = knob_names();
+  for (const std::string& k : o.knobs) {
+    const bool alone = k == "all" || k == "none";
+    if (alone && o.knobs.size() > 1) fail("\"" + k + "\" stands alone");
+    if (!alone && std::find(names.begin(), names.end(), k) == names.end()) {
+      std::string list;
+      for (const std::string& n : names) list += ", " + n;
+      fail("\"" + input_excerpt(k) + "\" is no knob; all, none" + list);
+    }
+  }
+  if (o.knobs == std::vector<std::string>{"none"} && !o.reference_file.empty())
+    fail("with --reference there would be nothing to run");
+}
 
 struct Planned {
   std::size_t setting;
@@ -80,6 +125,7 @@ void run_bench(BenchOptions o) {
   if (o.input_file.empty()) o.input_file = o.quick ? quick_input : full_input;
   if (o.settle.empty()) o.settle = o.quick ? "0.2 s" : "1 s";
   const double settle = option_value("--settle", o.settle, Dimension::time, 1.0, settle_limits);
+  check_knobs(o);
 
   json dem_block;
   const json input = read_json_file(o.input_file);
@@ -90,13 +136,25 @@ void run_bench(BenchOptions o) {
   request.scale = o.scale;
   const DrumSetting plant = design_plant(lab, request).plant;
 
-  const std::vector<KnobSetting> knobs = knob_settings(direct_reference(settle), o.quick);
+  const KnobScene knob_scene{lab.material.particle_diameter_m, lab.diameter_m};
+  std::vector<KnobSetting> knobs = knob_settings(direct_reference(settle), knob_scene, o.quick);
+  if (o.knobs != std::vector<std::string>{"all"}) knobs = select_knobs(std::move(knobs), o.knobs);
+  const json identity = reference_identity(input, o.scale, to_json(knobs[0].fidelity),
+                                           to_json(settings), o.seed);
+  // A stored reference is read (and refused) before any run starts.
+  ReferenceRuns stored;
+  if (!o.reference_file.empty()) {
+    stored = read_stored_reference(o.reference_file, identity);
+    o.replicates = static_cast<int>(std::min(stored[0].size(), stored[1].size()));
+    for (auto& runs : stored) runs.resize(static_cast<std::size_t>(o.replicates));
+  }
   std::vector<Planned> planned;
   const auto seed_of = [&](int k) { return static_cast<std::uint64_t>(o.seed + k); };
   for (std::size_t i = 0; i < knobs.size(); ++i)
     for (int s = 0; s < 2; ++s) {
       const DrumSetting& drum = s == 0 ? lab : plant;
       if (i == 0) {
+        if (!o.reference_file.empty()) continue;
         for (int k = 0; k < o.replicates; ++k)
           planned.push_back({i, s, k, dem::scene_for_drum(drum, knobs[i].fidelity, settings, seed_of(k))});
       } else {
@@ -146,6 +204,7 @@ void run_bench(BenchOptions o) {
   BenchInput in;
   in.settings = knobs;
   in.knobs.resize(knobs.size() - 1);
+  in.reference = stored;
   for (std::size_t n = 0; n < order.size(); ++n) {
     const Planned& p = planned[order[n]];
     const ScaleRun r = scale_run(done[n], p);
@@ -159,15 +218,25 @@ void run_bench(BenchOptions o) {
   }
   json bench = analyse_bench(in);
   json scenes;
-  for (const Planned& p : planned)
-    if (p.replicate == 0) scenes[scale_names[p.scale]] = p.built.description;
+  for (int s = 0; s < 2; ++s)
+    scenes[scale_names[s]] =
+        dem::scene_for_drum(s == 0 ? lab : plant, knobs[0].fidelity, settings, seed_of(0))
+            .description;
   bench["reference"] = {{"input_file", o.input_file}, {"input", input}, {"scale", o.scale},
                         {"fidelity", to_json(knobs[0].fidelity)}, {"scenes", scenes},
                         {"dem", to_json(settings)},
                         {"seeds", {{"replicates", {o.seed, o.seed + o.replicates - 1}},
-                                   {"knob_runs", o.seed + o.replicates}}}};
+                                   {"knob_runs", o.seed + o.replicates}}},
+                        {"stored_file", o.reference_file.empty() ? json() : json(o.reference_file)}};
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.reference_file.empty()) {
+    const json made_by = {{"command", command_text(o, settle)}, {"scaleup_version", SCALEUP_VERSION},
+                          {"finished_utc", utc_now_text()}, {"bench_wall_time_s", wall},
+                          {"runs_at_a_time", plan.workers}, {"cores", cores}};
+    write_file_atomically(o.out_dir + "/reference.json",
+                          stored_reference_json(in.reference, identity, made_by).dump(1) + "\n");
+  }
   bench["timings"] = {{"total_wall_time_s", wall}, {"runs", jobs.size()},
                       {"workers", plan.workers}, {"cores", cores},
                       {"planned_particle_steps", plan.planned_particle_steps}};
@@ -207,6 +276,17 @@ void add_bench_command(CLI::App& app) {
                          "reference runs per scale, for the noise floor (default 3; at least 2)"),
            2, max_replicates);
   f->add_flag("--quick", o->quick, "a tiny scene and three knob settings (the test suite's)");
+  f->add_option("--reference", o->reference_file,
+                "a reference.json written by an earlier bench of the same lab case, scale, seed "
+                "and settling: its replicates instead of new ones")
+      ->type_name("FILE");
+  std::string knob_list;
+  for (const std::string& n : knob_names()) knob_list += ", " + n;
+  f->add_option("--knobs", o->knobs,
+                "which knobs to run, comma-separated (default all; none: the reference only)" +
+                    knob_list)
+      ->delimiter(',')
+      ->type_name("LIST");
   whole_in(f->add_option("--cores", o->cores, "cores to use (default: all)"), 1, max_cores);
   number_in(f->add_option("--scale", o->scale, "plant / lab diameter ratio (default 2)"),
             plant_scale_limits);

@@ -34,9 +34,10 @@ rsd::Curve mean_curve(std::span<const rsd::Curve> replicates) {
   return c;
 }
 
-// The first tenth of the spray is left out of every comparison: there the RSD says which few
-// particles the first droplets hit (it starts near sqrt(N)), not how the bed mixes, and one
-// seed's spike would set the floor for the whole curve.
+// The start of the spray is left out of every comparison, as verify's verdict leaves it out
+// (rsd::VerdictOptions::window_start, one place for both): there the RSD says which few particles
+// the first droplets hit (it starts near sqrt(N)), not how the bed mixes, and one seed's spike
+// would set the floor for the whole curve.
 rsd::Curve from_revolution(const rsd::Curve& c, double start) {
   rsd::Curve out;
   for (std::size_t i = 0; i < c.size(); ++i)
@@ -100,7 +101,7 @@ KnobSetting verify_default(const dem::Fidelity& ref) {
           "", f};
 }
 
-std::vector<KnobSetting> knob_settings(const dem::Fidelity& ref, bool quick) {
+std::vector<KnobSetting> knob_settings(const dem::Fidelity& ref, const KnobScene& scene, bool quick) {
   std::vector<KnobSetting> out{{"reference", "direct", "", ref}};
   const auto shear = [](dem::Fidelity& f, double x) { f.shear_modulus_scale = x; };
   const auto rayleigh = [](dem::Fidelity& f, double x) { f.rayleigh_fraction = x; };
@@ -113,26 +114,53 @@ std::vector<KnobSetting> knob_settings(const dem::Fidelity& ref, bool quick) {
     for (double v : values)
       out.push_back(vary(ref, knob, number(v) + suffix, option, apply, v * unit));
   };
+  // Coarser spheres as a factor of the reference's own, shown (and applied) in mm to 3 figures.
+  const auto coarser = [&](std::initializer_list<double> factors) {
+    for (double f : factors) {
+      const double mm = std::stod(number(std::round(f * scene.particle_diameter_m * 1e5) / 100));
+      out.push_back(vary(ref, "particle_diameter", number(mm) + " mm", "--particle-diameter",
+                         diameter, mm * 1e-3));
+    }
+  };
   if (quick) {
-    // 7 mm for the quick scene's 6 mm: coarser leaves its lab slice below 20 spheres.
+    // 6.9 mm for the quick scene's 6 mm: 7 mm leaves its lab slice at the 20 spheres an RSD needs.
     add("shear_modulus_scale", "--shear-modulus-scale", shear, {0.25}, 1, "");
     add("rayleigh_fraction", "--rayleigh-fraction", rayleigh, {0.5}, 1, "");
-    add("particle_diameter", "--particle-diameter", diameter, {7}, 1e-3, " mm");
-    out.push_back(verify_default(ref));
-    return out;
+    coarser({1.15});
+  } else {
+    // 0.1 is not offered: on the 10 mm scene its impacts overlap by more than the guard allows
+    // (25 % of a radius; overlap grows as G^-2/5), which stopped a run at 0.25 of a radius.
+    add("shear_modulus_scale", "--shear-modulus-scale", shear, {0.5, 0.25}, 1, "");
+    add("rayleigh_fraction", "--rayleigh-fraction", rayleigh, {0.35, 0.5}, 1, "");
+    // Same d at both scales, 1.1 and 1.2 times the reference's; and the lab's own D/d kept at the
+    // plant (the lab stays real, the plant is coarse-grained 2x). 1.4 d would leave the 10 mm
+    // reference's lab slice below the 20 spheres an RSD needs.
+    coarser({1.1, 1.2});
+    const double lab_ratio = std::stod(number(scene.drum_diameter_m / scene.particle_diameter_m));
+    add("diameter_ratio", "--diameter-ratio", ratio, {lab_ratio}, 1, "");
+    add("slice_width_factor", "--slice-width-factor", width, {0.5, 2}, 1, "");
+    add("replay_revolutions", "--replay", replay, {1, 2, 4}, 1, "");
   }
-  // 0.1 is not offered: on this scene its impacts overlap by more than the guard allows (25 %
-  // of a radius; overlap grows as G^-2/5), which stopped a run at 0.25 of a radius.
-  add("shear_modulus_scale", "--shear-modulus-scale", shear, {0.5, 0.25}, 1, "");
-  add("rayleigh_fraction", "--rayleigh-fraction", rayleigh, {0.35, 0.5}, 1, "");
-  // Same d at both scales (11, 12 mm for the 10 mm reference), and the lab's own D/d = 10 kept
-  // at the plant (the lab stays real, the plant is coarse-grained 2x); 14 mm would leave the
-  // reference's lab slice below the 20 spheres an RSD needs.
-  add("particle_diameter", "--particle-diameter", diameter, {11, 12}, 1e-3, " mm");
-  add("diameter_ratio", "--diameter-ratio", ratio, {10}, 1, "");
-  add("slice_width_factor", "--slice-width-factor", width, {0.5, 2}, 1, "");
-  add("replay_revolutions", "--replay", replay, {1, 2, 4}, 1, "");
   out.push_back(verify_default(ref));
+  return out;
+}
+
+const std::vector<std::string>& knob_names() {
+  static const std::vector<std::string> names{
+      "shear_modulus_scale", "rayleigh_fraction", "particle_diameter", "diameter_ratio",
+      "slice_width_factor", "replay_revolutions", "verify_default"};
+  return names;
+}
+
+std::vector<KnobSetting> select_knobs(std::vector<KnobSetting> settings,
+                                      const std::vector<std::string>& wanted) {
+  std::vector<KnobSetting> out{settings.front()};
+  for (std::size_t i = 1; i < settings.size(); ++i) {
+    std::string name = settings[i].knob;
+    std::replace(name.begin(), name.end(), ' ', '_');
+    if (std::find(wanted.begin(), wanted.end(), name) != wanted.end())
+      out.push_back(std::move(settings[i]));
+  }
   return out;
 }
 
@@ -151,7 +179,8 @@ json analyse_bench(const BenchInput& in) {
     double spray_end = 0;
     for (const ScaleRun& r : in.reference[s])
       spray_end += r.spray_end_revolutions.value_or(r.curve.revolutions.back());
-    start[s] = 0.1 * spray_end / static_cast<double>(in.reference[s].size());
+    const double runs = static_cast<double>(in.reference[s].size());
+    start[s] = rsd::VerdictOptions{}.window_start * spray_end / runs;
     floor["compared_from_revolution"][scale_names[s]] = start[s];
     std::vector<rsd::Curve> curves;
     for (const ScaleRun& r : in.reference[s]) curves.push_back(from_revolution(r.curve, start[s]));

@@ -29,8 +29,23 @@ struct KnobSetting {
 // does not move the reference along with it.
 dem::Fidelity direct_reference(double settle_max_s);
 
-// The reference first, then each knob at several settings; `quick` keeps a few cheap ones.
-std::vector<KnobSetting> knob_settings(const dem::Fidelity& reference, bool quick);
+// What the knob settings are relative to: coarser spheres are a factor of the reference's, and
+// the coarse-grained plant keeps the lab's own D/d.
+struct KnobScene {
+  double particle_diameter_m = 0, drum_diameter_m = 0;  // the lab's
+};
+
+// The reference first, then each knob at several settings and verify's default; `quick` keeps a
+// few cheap ones.
+std::vector<KnobSetting> knob_settings(const dem::Fidelity& reference, const KnobScene& scene,
+                                       bool quick);
+
+// The names `--knobs` takes: the dem::Fidelity fields the settings vary, and verify_default.
+const std::vector<std::string>& knob_names();
+
+// The reference and the settings of the knobs named in `wanted` (names of knob_names()).
+std::vector<KnobSetting> select_knobs(std::vector<KnobSetting> settings,
+                                      const std::vector<std::string>& wanted);
 
 // What one run of one scale gives the bench.
 struct ScaleRun {
