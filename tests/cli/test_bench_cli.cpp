@@ -9,6 +9,8 @@
 #include "cli/svg_xml.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -106,6 +108,83 @@ TEST_CASE("bench fidelity --quick writes the table, fidelity.json and a scatter 
   SECTION("the plot: a scatter with the floor and the front") { check_plot(b); }
 }
 
+// The quick bench again on its own stored reference: the same floor without rerunning the
+// replicates, and a knob run bit-identical to the first bench's (the same seed and scene).
+TEST_CASE("bench fidelity --reference reads the replicates it wrote instead of running them",
+          "[bench]") {
+  const QuickBench& b = quick_bench();
+  const fs::path stored = b.dir / "reference.json";
+  REQUIRE(fs::exists(stored));
+  const json ref = json::parse(slurp(stored));
+  CHECK(ref["runs"]["lab"].size() == 2);
+  CHECK(ref["runs"]["plant"].size() == 2);
+  CHECK(ref["made_by"]["command"].get<std::string>().find("--replicates 2") != std::string::npos);
+  CHECK(ref["identity"]["scale"] == 1.5);
+
+  const fs::path d = fresh("bench_cli", "stored");
+  const Run r = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
+                             "--reference", stored.string(), "--knobs", "verify_default",
+                             "--out", d.string(), "--cores", "2"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_FALSE(fs::exists(d / "reference.json"));  // it ran no reference to store
+  const json first = json::parse(slurp(b.dir / "fidelity.json"));
+  const json again = json::parse(slurp(d / "fidelity.json"));
+  CHECK(again["noise_floor"] == first["noise_floor"]);
+  CHECK(again["reference"]["stored_file"] == stored.string());
+  REQUIRE(again["rows"].size() == 2);
+  CHECK(again["rows"][1]["knob"] == "verify default");
+  CHECK(again["rows"][1]["curves"] == first["rows"][4]["curves"]);
+  CHECK(again["rows"][1]["max_abs_drsd"] == first["rows"][4]["max_abs_drsd"]);
+}
+
+TEST_CASE("bench fidelity refuses a stored reference it cannot use, naming the key", "[bench]") {
+  const QuickBench& b = quick_bench();
+  const json good = json::parse(slurp(b.dir / "reference.json"));
+  const fs::path d = fresh("bench_cli", "bad_stored");
+  fs::create_directories(d);
+  struct Bad {
+    const char* what;
+    std::function<void(json&)> edit;
+    std::vector<std::string> options;
+    std::string named;
+  };
+  const std::vector<Bad> cases = {
+      {"another seed", [](json&) {}, {"--scale", "1.5", "--seed", "7"}, "identity.first_seed"},
+      {"another scale", [](json&) {}, {"--scale", "2"}, "identity.scale"},
+      {"one replicate", [](json& j) { j["runs"]["lab"].erase(1); }, {"--scale", "1.5"},
+       "runs.lab"},
+      {"a string in a curve", [](json& j) { j["runs"]["plant"][1]["rsd"][3] = "x"; },
+       {"--scale", "1.5"}, "runs.plant[1].rsd"},
+      {"a negative wall time", [](json& j) { j["runs"]["lab"][0]["wall_time_s"] = -1; },
+       {"--scale", "1.5"}, "runs.lab[0].wall_time_s"},
+      {"revolutions out of order", [](json& j) { j["runs"]["lab"][0]["revolutions"][2] = -5; },
+       {"--scale", "1.5"}, "runs.lab[0]"},
+      {"an unknown key", [](json& j) { j["runs"]["lab"][0]["weight"] = 1; }, {"--scale", "1.5"},
+       "weight"},
+      {"no identity", [](json& j) { j.erase("identity"); }, {"--scale", "1.5"},
+       "identity: missing"},
+  };
+  for (const Bad& c : cases) {
+    INFO(c.what);
+    json j = good;
+    c.edit(j);
+    const fs::path file = d / "reference.json";
+    std::ofstream(file) << j.dump();
+    std::vector<std::string> a = {"bench", "fidelity", quick_lab, "--quick",
+                                  "--reference", file.string(), "--knobs", "verify_default",
+                                  "--out", (d / "out").string()};
+    a.insert(a.end(), c.options.begin(), c.options.end());
+    const Run r = run_scaleup(a);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.find(c.named) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(d / "out" / "fidelity.json"));
+  }
+}
+
 TEST_CASE("bench fidelity refuses bad options with one line naming the option", "[bench]") {
   const fs::path d = fresh("bench_cli", "bad");
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
@@ -113,6 +192,9 @@ TEST_CASE("bench fidelity refuses bad options with one line naming the option", 
       {{"--cores", "-1"}, "--cores = -1"},
       {{"--scale", "0.5"}, "--scale"},
       {{"--settle", "soon"}, "--settle"},
+      {{"--knobs", "shear"}, "--knobs = \"shear\""},
+      {{"--knobs", "none,verify_default"}, "--knobs"},
+      {{"--knobs", "none", "--reference", "r.json"}, "nothing to run"},
   };
   for (const auto& [args, named] : cases) {
     std::vector<std::string> a = {"bench", "fidelity", quick_lab, "--quick", "--out", d.string()};
