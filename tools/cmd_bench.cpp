@@ -45,7 +45,11 @@ struct BenchOptions {
 constexpr Limits plant_scale_limits{1, scale_limits.high, true, false, "", 1.0,
                                     "the plant is the larger drum"};
 
-constexpr const char* full_input = "data/experiments/fidelity_reference_lab.json";
+// The default reference resolves 0.02 in RSD at both scales (README, "bench fidelity"); its
+// replicates are stored (bench/fidelity_reference.sh makes them), as rerunning them would take
+// about 40 minutes on two cores.
+constexpr const char* full_input = "data/experiments/fidelity_reference_d30_lab.json";
+constexpr const char* full_reference = "data/experiments/fidelity_reference_d30_runs.json";
 constexpr const char* quick_input = "data/experiments/fidelity_quick_lab.json";
 
 std::string utc_now_text() {
@@ -122,7 +126,10 @@ void run_bench(BenchOptions o) {
   const auto start = std::chrono::steady_clock::now();
   // The numeric options were checked while the command line was parsed (add_bench_command).
   if (o.out_dir.empty()) throw InputError("--out = \"\": give a directory");
-  if (o.input_file.empty()) o.input_file = o.quick ? quick_input : full_input;
+  if (o.input_file.empty()) {
+    o.input_file = o.quick ? quick_input : full_input;
+    if (!o.quick && o.reference_file.empty()) o.reference_file = full_reference;
+  }
   if (o.settle.empty()) o.settle = o.quick ? "0.2 s" : "1 s";
   const double settle = option_value("--settle", o.settle, Dimension::time, 1.0, settle_limits);
   check_knobs(o);
@@ -268,8 +275,8 @@ void add_bench_command(CLI::App& app) {
       "floor, the Pareto front and the default it recommends. Writes DIR/fidelity.json and "
       "fidelity.svg. Exit codes: 0 done, 2 bad input, 3 a guard stopped a run, 130 stopped.");
   f->add_option("LAB.json", o->input_file,
-                std::string("reference lab case (default ") + full_input + ", or " + quick_input +
-                    " with --quick)");
+                std::string("reference lab case (default ") + full_input + " with the runs "
+                    "stored in " + full_reference + ", or " + quick_input + " with --quick)");
   f->add_option("--out", o->out_dir, "output directory (default bench)")->type_name("DIR");
   // At least 2: the noise floor compares replicates.
   whole_in(f->add_option("--replicates", o->replicates,
@@ -278,7 +285,7 @@ void add_bench_command(CLI::App& app) {
   f->add_flag("--quick", o->quick, "a tiny scene and three knob settings (the test suite's)");
   f->add_option("--reference", o->reference_file,
                 "a reference.json written by an earlier bench of the same lab case, scale, seed "
-                "and settling: its replicates instead of new ones")
+                "and settling: its replicates (and their number) instead of new ones")
       ->type_name("FILE");
   std::string knob_list;
   for (const std::string& n : knob_names()) knob_list += ", " + n;

@@ -53,7 +53,11 @@ ScaleRun read_run(const InputObject& o) {
   else
     r.spray_end_revolutions = o.number("spray_end_revolutions", Bound::non_negative);
   r.wall_s = o.number("wall_time_s", Bound::non_negative);
-  r.particle_steps = o.number("particle_steps", Bound::non_negative);
+  // Work is counted in particle-steps, far beyond a dimensionless number's 1e9.
+  const json& steps = o.raw("particle_steps");
+  if (!steps.is_number() || !(steps.get<double>() >= 0 && steps.get<double>() <= 1e18))
+    o.fail("particle_steps", "must be a number of particle-steps from 0 to 1e18");
+  r.particle_steps = steps.get<double>();
   r.particles = o.integer("particles", 2, 1L << 40);
   o.reject_unknown();
   return r;
