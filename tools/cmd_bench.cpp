@@ -24,6 +24,7 @@ namespace scaleup::cli {
 using verify::Interval;
 using verify::RunInterrupted;
 using verify::RunResult;
+using verify::BatchOptions;
 using verify::require_finite;
 using verify::RunJob;
 using verify::RunPlan;
@@ -103,9 +104,15 @@ struct Planned {
 
 ScaleRun scale_run(const RunResult& r, const Planned& p) {
   ScaleRun s;
+  s.particles = p.built.scene.particle_count.value_or(0);
+  if (r.stopped_by_guard) {
+    // The reference must run: without it there is nothing to compare with.
+    if (p.replicate >= 0) throw dem::GuardTripped(*r.stopped_by_guard);
+    s.stopped_by_guard = *r.stopped_by_guard;
+    return s;
+  }
   s.curve = r.liquid.all;
   s.wall_s = r.summary.value("wall_time_s", 0.0);
-  s.particles = p.built.scene.particle_count.value_or(0);
   // Mechanics only: replayed steps cost next to nothing (bench_replay: ~5000x less).
   double steps = r.summary.value("steps", 0L);
   const json& replay = r.summary.value("replay", json());
@@ -202,7 +209,9 @@ void run_bench(BenchOptions o) {
   std::vector<RunResult> done;
   try {
     BatchProgress progress(sorted.size());
-    done = run_jobs(sorted, plan, {1e9, false, progress.progress()});
+    BatchOptions batch{1e9, false, progress.progress()};
+    batch.guard_stops_run_only = true;
+    done = run_jobs(sorted, plan, batch);
   } catch (const RunInterrupted&) {
     std::fprintf(stderr, "scaleup: bench stopped by a signal; nothing written\n");
     std::exit(130);

@@ -75,6 +75,19 @@ RevolutionDifference revolution_difference(const std::optional<double>& a,
 
 json curve_json(const rsd::Curve& c) { return {{"revolutions", c.revolutions}, {"rsd", c.rsd}}; }
 
+// A setting a guard stopped at either scale: unstable on this scene, which is a result (the
+// edge of the knob's range), with no curve to compare and so no error and no place on the front.
+json guard_row(json row, const std::array<ScaleRun, 2>& runs) {
+  for (int s = 0; s < 2; ++s) {
+    const auto& why = runs[s].stopped_by_guard;
+    row["stopped_by_guard"][scale_names[s]] = why ? json(*why) : json();
+  }
+  row["error"] = nullptr;
+  row["within_noise_floor"] = false;
+  row["pareto_front"] = false;
+  return row;
+}
+
 }  // namespace
 
 dem::Fidelity direct_reference(double settle_max_s) {
@@ -214,6 +227,10 @@ json analyse_bench(const BenchInput& in) {
     const KnobSetting& k = in.settings[i];
     json row = {{"knob", k.knob}, {"setting", k.setting}, {"option", k.option},
                 {"fidelity", to_json(k.fidelity)}};
+    if (i > 0 && (in.knobs[i - 1][0].stopped_by_guard || in.knobs[i - 1][1].stopped_by_guard)) {
+      rows.push_back(guard_row(std::move(row), in.knobs[i - 1]));
+      continue;
+    }
     double wall = ref_wall, steps = ref_steps, error = 0;
     bool within = true;
     for (int s = 0; s < 2; ++s) {
@@ -255,9 +272,11 @@ json analyse_bench(const BenchInput& in) {
   json front = json::array();
   std::optional<std::size_t> pick;
   for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].contains("stopped_by_guard")) continue;  // no curve, no error: not on the front
     const double wi = rows[i]["wall_time_s"], ei = rows[i]["error"];
     bool dominated = false;
     for (std::size_t j = 0; j < rows.size() && !dominated; ++j) {
+      if (rows[j].contains("stopped_by_guard")) continue;
       const double wj = rows[j]["wall_time_s"], ej = rows[j]["error"];
       dominated = j != i && wj <= wi && ej <= ei && (wj < wi || ej < ei);
     }
@@ -295,6 +314,14 @@ std::string bench_table(const json& b) {
                 "floor?", "front");
   out += line;
   for (const json& r : b["rows"]) {
+    if (r.contains("stopped_by_guard")) {
+      const json& g = r["stopped_by_guard"];
+      std::snprintf(line, sizeof line, "%-20s %-9s a guard stopped the run at %s (unstable here)\n",
+                    r["knob"].get<std::string>().c_str(), r["setting"].get<std::string>().c_str(),
+                    g["lab"].is_null() ? "the plant" : g["plant"].is_null() ? "the lab" : "both scales");
+      out += line;
+      continue;
+    }
     const json& dr = r["d_revolutions_to_rsd_0.1"];
     std::string rev = "n/a";
     if (dr["lab"].is_number() || dr["plant"].is_number()) {
@@ -351,11 +378,11 @@ report::Plot bench_plot(const json& b) {
     s.markers = true;
     s.line = false;
     for (const json& r : b["rows"])
-      if (r["knob"] == k) {
+      if (r["knob"] == k && !r.contains("stopped_by_guard")) {
         s.x.push_back(r["wall_time_s"]), s.y.push_back(r["error"]);
         s.point_labels.push_back(k == "reference" ? "" : r["setting"].get<std::string>());
       }
-    p.series.push_back(s);
+    if (!s.x.empty()) p.series.push_back(s);
   }
   report::Series front;
   front.label = "Pareto front";

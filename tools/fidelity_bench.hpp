@@ -54,6 +54,7 @@ struct ScaleRun {
   double wall_s = 0;
   double particle_steps = 0;
   long particles = 0;
+  std::optional<std::string> stopped_by_guard;  // a knob run a guard stopped: no curve
 };
 
 inline constexpr std::array<const char*, 2> scale_names{"lab", "plant"};

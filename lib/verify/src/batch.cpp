@@ -102,6 +102,14 @@ std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& 
         results[i] = run_scene(jobs[i].scene, run);
       } catch (const RunInterrupted&) {
         errors[i] = std::current_exception();
+      } catch (const dem::GuardTripped& e) {
+        if (!options.guard_stops_run_only) {
+          errors[i] = std::current_exception();
+          failed.store(true);
+        } else {
+          results[i] = RunResult{};
+          results[i].stopped_by_guard = e.what();
+        }
       } catch (...) {
         errors[i] = std::current_exception();
         failed.store(true);

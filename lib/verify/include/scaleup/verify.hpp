@@ -122,6 +122,9 @@ struct RunResult {
   std::vector<std::string> warnings;   // also in summary["warnings"]
   std::vector<std::string> snapshots;  // paths written, in order
   LiquidSeries liquid;                 // empty rows without a spray
+  // Set (and nothing else) when a guard stopped this run and the batch kept going
+  // (BatchOptions::guard_stops_run_only).
+  std::optional<std::string> stopped_by_guard;
 };
 
 // Builds the simulation, settles it, turns the drum for scene.revolutions revolutions, samples
@@ -192,10 +195,14 @@ struct BatchOptions {
   bool resume = false;
   // Called from the runs' threads, often (each run's progress); throttling is the caller's.
   std::function<void(std::size_t job, const RunProgress&)> progress;
+  // A guard that stops one run stops only that run, which reports it in stopped_by_guard: a
+  // benchmark that tries settings at the edge of stability keeps its other results.
+  bool guard_stops_run_only = false;
 };
 
 // Results in job order. Throws RunInterrupted (after every run has saved its state) when a stop
-// was requested, or the first run's error once the others have stopped.
+// was requested, or the first run's error once the others have stopped (a guard's too, unless
+// guard_stops_run_only).
 std::vector<RunResult> run_jobs(const std::vector<RunJob>& jobs, const RunPlan& plan,
                                 const BatchOptions& options);
 
