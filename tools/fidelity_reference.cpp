@@ -72,7 +72,10 @@ json reference_identity(const json& lab_input, double scale, const json& fidelit
 }
 
 json stored_reference_json(const ReferenceRuns& runs, const json& identity, const json& made_by) {
-  json j = {{"identity", identity}, {"made_by", made_by}};
+  // Every file in data/ says where its numbers come from.
+  json j = {{"source", "the direct coupled runs of scaleup bench fidelity's reference, made by "
+                       "the command in made_by; not a lab case"},
+            {"identity", identity}, {"made_by", made_by}};
   for (int s = 0; s < 2; ++s) {
     json list = json::array();
     for (const ScaleRun& r : runs[s]) list.push_back(run_json(r));
@@ -91,6 +94,7 @@ ReferenceRuns read_stored_reference(const std::string& path, const json& identit
                        "): the stored reference was made from another scene or settings");
   id.reject_unknown();
   if (!top.raw("made_by").is_object()) top.fail("made_by", "must be an object");
+  top.optional_text("source");
   const InputObject runs = top.object("runs");
   ReferenceRuns out;
   for (int s = 0; s < 2; ++s) {

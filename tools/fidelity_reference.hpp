@@ -23,7 +23,7 @@ nlohmann::json reference_identity(const nlohmann::json& lab_input, double scale,
                                   const nlohmann::json& fidelity, const nlohmann::json& dem,
                                   long first_seed);
 
-// The file `bench fidelity` writes as DIR/reference.json: {"identity", "made_by", "runs":
+// The file `bench fidelity` writes as DIR/reference.json: {"source", "identity", "made_by", "runs":
 // {"lab": [...], "plant": [...]}}, each run its curve, spray end, wall time and work.
 nlohmann::json stored_reference_json(const ReferenceRuns& runs, const nlohmann::json& identity,
                                      const nlohmann::json& made_by);
