@@ -61,4 +61,16 @@ TEST_CASE("a guard that stops one run stops the batch unless told to stop only t
   CHECK(r[1].summary.value("revolutions", 0.0) == Approx(0.5));
 }
 
+TEST_CASE("a stop request ends a run that has no checkpoint, saving nothing", "[verify][batch]") {
+  // bench fidelity's runs have no checkpoint path; a signal must still end them (and a failed run
+  // in run_jobs the others), not wait for every run to finish.
+  std::vector<verify::RunJob> jobs = one_unstable_job();
+  verify::RunOptions run;
+  run.threads = 1;
+  int asked = 0;
+  run.checkpoint.stop_requested = [&asked] { return ++asked > 1; };
+  CHECK_THROWS_AS(verify::run_scene(jobs[1].scene, run), verify::RunInterrupted);
+  CHECK(asked == 2);
+}
+
 }  // namespace scaleup_verify_batch

@@ -201,16 +201,17 @@ RunResult run_scene(const dem::Scene& scene, const RunOptions& options) {
   auto save = [&] { save_to(cp.path); };
   Clock::time_point last_checkpoint = Clock::now();
   while (st.done < end) {
-    if (!cp.path.empty()) {
-      if (cp.stop_requested && cp.stop_requested()) {
-        save();
-        throw RunInterrupted("interrupted at " + num(sim.revolutions()) + " rev; checkpoint " +
-                             cp.path + ".state.json");
-      }
-      if (seconds_since(last_checkpoint) >= cp.every_wall_s) {
-        save();
-        last_checkpoint = Clock::now();
-      }
+    // A run without a checkpoint stops too (nothing saved), so that a signal or another run's
+    // failure ends a batch of them rather than waiting for all to finish.
+    if (cp.stop_requested && cp.stop_requested()) {
+      if (cp.path.empty()) throw RunInterrupted("interrupted at " + num(sim.revolutions()) + " rev");
+      save();
+      throw RunInterrupted("interrupted at " + num(sim.revolutions()) + " rev; checkpoint " +
+                           cp.path + ".state.json");
+    }
+    if (!cp.path.empty() && seconds_since(last_checkpoint) >= cp.every_wall_s) {
+      save();
+      last_checkpoint = Clock::now();
     }
     long limit = st.done + st.chunk;
     if (scene.spray && !sim.spray_finished()) {

@@ -73,7 +73,8 @@ struct RunProgress {
 };
 
 // A resumable run: its state is saved at chunk boundaries every `every_wall_s` of wall time and
-// when `stop_requested` says so (a signal), after which run_scene throws RunInterrupted.
+// when `stop_requested` says so (a signal), after which run_scene throws RunInterrupted. Without a
+// path nothing is saved, but a stop request still ends the run with RunInterrupted.
 struct CheckpointOptions {
   std::string path;  // file prefix; empty: no checkpoints
   double every_wall_s = 300.0;
