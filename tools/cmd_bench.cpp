@@ -62,21 +62,24 @@ std::string utc_now_text() {
   return b;
 }
 
+std::string joined(const std::vector<std::string>& items, const char* separator) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : separator) + item;
+  return out;
+}
+
 // The command that gives the same runs, written from the options as they were taken.
 std::string command_text(const BenchOptions& o, double settle_s) {
   char b[160];
   std::snprintf(b, sizeof b, " --scale %.17g --replicates %d --seed %ld --settle \"%.10g s\"",
                 o.scale, o.replicates, o.seed, settle_s);
-  std::string knobs;
-  for (const std::string& k : o.knobs) knobs += (knobs.empty() ? "" : ",") + k;
   return "scaleup bench fidelity " + o.input_file + b + (o.quick ? " --quick" : "") +
-         " --knobs " + knobs;
+         " --knobs " + joined(o.knobs, ",");
 }
 
 // --knobs: "all", "none", or knob names; InputError naming the option and the value otherwise.
 void check_knobs(const BenchOptions& o) {
-  std::string shown;
-  for (const std::string& k : o.knobs) shown += (shown.empty() ? "" : ",") + k;
+  const std::string shown = joined(o.knobs, ",");
   const auto fail = [&](const std::string& why) {
     throw InputError("--knobs = \"" + input_excerpt(shown, 80) + "\": " + why);
   };
@@ -85,11 +88,8 @@ void check_knobs(const BenchOptions& o) {
   for (const std::string& k : o.knobs) {
     const bool alone = k == "all" || k == "none";
     if (alone && o.knobs.size() > 1) fail("\"" + k + "\" stands alone");
-    if (!alone && std::find(names.begin(), names.end(), k) == names.end()) {
-      std::string list;
-      for (const std::string& n : names) list += ", " + n;
-      fail("\"" + input_excerpt(k) + "\" is no knob; all, none" + list);
-    }
+    if (!alone && std::find(names.begin(), names.end(), k) == names.end())
+      fail("\"" + input_excerpt(k) + "\" is no knob; all, none, " + joined(names, ", "));
   }
   if (o.knobs == std::vector<std::string>{"none"} && !o.reference_file.empty())
     fail("with --reference there would be nothing to run");
@@ -296,11 +296,9 @@ void add_bench_command(CLI::App& app) {
                 "a reference.json written by an earlier bench of the same lab case, scale, seed "
                 "and settling: its replicates (and their number) instead of new ones")
       ->type_name("FILE");
-  std::string knob_list;
-  for (const std::string& n : knob_names()) knob_list += ", " + n;
   f->add_option("--knobs", o->knobs,
-                "which knobs to run, comma-separated (default all; none: the reference only)" +
-                    knob_list)
+                "which knobs to run, comma-separated (default all; none: the reference only), " +
+                    joined(knob_names(), ", "))
       ->delimiter(',')
       ->type_name("LIST");
   whole_in(f->add_option("--cores", o->cores, "cores to use (default: all)"), 1, max_cores);

@@ -158,22 +158,32 @@ std::vector<KnobSetting> knob_settings(const dem::Fidelity& ref, const KnobScene
   return out;
 }
 
+std::string knob_key(const KnobSetting& setting) {
+  std::string name = setting.knob;
+  std::replace(name.begin(), name.end(), ' ', '_');
+  return name;
+}
+
 const std::vector<std::string>& knob_names() {
-  static const std::vector<std::string> names{
-      "shear_modulus_scale", "rayleigh_fraction", "particle_diameter", "diameter_ratio",
-      "slice_width_factor", "replay_revolutions", "verify_default"};
+  // Derived from the full list of settings, so that a knob added there is a name --knobs takes.
+  // The scene only scales the settings' values, not which knobs there are.
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    const std::vector<KnobSetting> all = knob_settings(direct_reference(1.0), {1e-2, 0.3}, false);
+    for (std::size_t i = 1; i < all.size(); ++i)
+      if (std::find(out.begin(), out.end(), knob_key(all[i])) == out.end())
+        out.push_back(knob_key(all[i]));
+    return out;
+  }();
   return names;
 }
 
 std::vector<KnobSetting> select_knobs(std::vector<KnobSetting> settings,
                                       const std::vector<std::string>& wanted) {
   std::vector<KnobSetting> out{settings.front()};
-  for (std::size_t i = 1; i < settings.size(); ++i) {
-    std::string name = settings[i].knob;
-    std::replace(name.begin(), name.end(), ' ', '_');
-    if (std::find(wanted.begin(), wanted.end(), name) != wanted.end())
+  for (std::size_t i = 1; i < settings.size(); ++i)
+    if (std::find(wanted.begin(), wanted.end(), knob_key(settings[i])) != wanted.end())
       out.push_back(std::move(settings[i]));
-  }
   return out;
 }
 

@@ -40,7 +40,11 @@ struct KnobScene {
 std::vector<KnobSetting> knob_settings(const dem::Fidelity& reference, const KnobScene& scene,
                                        bool quick);
 
-// The names `--knobs` takes: the dem::Fidelity fields the settings vary, and verify_default.
+// A setting's knob as `--knobs` names it: its label with '_' for ' ' ("verify_default").
+std::string knob_key(const KnobSetting& setting);
+
+// The names `--knobs` takes, in knob_settings' order: the dem::Fidelity fields the settings
+// vary, and verify_default.
 const std::vector<std::string>& knob_names();
 
 // The reference and the settings of the knobs named in `wanted` (names of knob_names()).
