@@ -100,6 +100,7 @@ struct Planned {
   int scale;
   int replicate;  // -1: a knob run
   dem::DrumScene built;
+  int knob_seed = 0;  // of a knob run: which of its setting's seeds
 };
 
 ScaleRun scale_run(const RunResult& r, const Planned& p) {
@@ -172,10 +173,11 @@ void run_bench(BenchOptions o) {
         for (int k = 0; k < o.replicates; ++k)
           planned.push_back({i, s, k, dem::scene_for_drum(drum, knobs[i].fidelity, settings, seed_of(k))});
       } else {
-        // A seed of its own, so that a knob run is as independent of the reference replicates
+        // Seeds of their own, so that a knob run is as independent of the reference replicates
         // as they are of each other (the noise floor is measured that way).
-        planned.push_back({i, s, -1, dem::scene_for_drum(drum, knobs[i].fidelity, settings,
-                                                 seed_of(o.replicates))});
+        for (int k = 0; k < knobs[i].seeds; ++k)
+          planned.push_back({i, s, -1, dem::scene_for_drum(drum, knobs[i].fidelity, settings,
+                                                           seed_of(o.replicates + k)), k});
       }
     }
 
@@ -219,8 +221,8 @@ void run_bench(BenchOptions o) {
 
   BenchInput in;
   in.settings = knobs;
-  in.knobs.resize(knobs.size() - 1);
   in.reference = stored;
+  std::vector<std::array<std::vector<ScaleRun>, 2>> knob_runs(knobs.size() - 1);
   for (std::size_t n = 0; n < order.size(); ++n) {
     const Planned& p = planned[order[n]];
     const ScaleRun r = scale_run(done[n], p);
@@ -229,9 +231,12 @@ void run_bench(BenchOptions o) {
       if (reps.size() <= static_cast<std::size_t>(p.replicate)) reps.resize(p.replicate + 1);
       reps[p.replicate] = r;
     } else {
-      in.knobs[p.setting - 1][p.scale] = r;
+      auto& seeds = knob_runs[p.setting - 1][p.scale];
+      if (seeds.size() <= static_cast<std::size_t>(p.knob_seed)) seeds.resize(p.knob_seed + 1);
+      seeds[p.knob_seed] = r;
     }
   }
+  for (const auto& runs : knob_runs) in.knobs.push_back({mean_of_seeds(runs[0]), mean_of_seeds(runs[1])});
   json bench = analyse_bench(in);
   json scenes;
   for (int s = 0; s < 2; ++s)
@@ -242,7 +247,9 @@ void run_bench(BenchOptions o) {
                         {"fidelity", to_json(knobs[0].fidelity)}, {"scenes", scenes},
                         {"dem", to_json(settings)},
                         {"seeds", {{"replicates", {o.seed, o.seed + o.replicates - 1}},
-                                   {"knob_runs", o.seed + o.replicates}}},
+                                   {"knob_runs", o.seed + o.replicates},
+                                   {"knob_runs_rule", "a setting of several seeds runs knob_runs "
+                                                      "+ k, k < its seeds"}}},
                         {"stored_file", o.reference_file.empty() ? json() : json(o.reference_file)}};
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -110,8 +110,11 @@ KnobSetting verify_default(const dem::Fidelity& ref) {
   dem::Fidelity f = fidelity_from(FidelityOptions{});
   f.settle_max_s = ref.settle_max_s;
   const std::string replay = f.replay_revolutions ? number(*f.replay_revolutions) : "off";
-  return {"verify default", "replay " + replay + ", dt " + number(f.rayleigh_fraction) + " T_R",
-          "", f};
+  const int fillings = verify::VerifyRequest{}.fillings;
+  return {"verify default",
+          "replay " + replay + ", dt " + number(f.rayleigh_fraction) + " T_R, mean of " +
+              std::to_string(fillings) + " fillings",
+          "", f, fillings};
 }
 
 std::vector<KnobSetting> knob_settings(const dem::Fidelity& ref, const KnobScene& scene, bool quick) {
@@ -155,6 +158,28 @@ std::vector<KnobSetting> knob_settings(const dem::Fidelity& ref, const KnobScene
     add("replay_revolutions", "--replay", replay, {1, 2, 4}, 1, "");
   }
   out.push_back(verify_default(ref));
+  return out;
+}
+
+ScaleRun mean_of_seeds(std::span<const ScaleRun> runs) {
+  ScaleRun out = runs.front();
+  if (runs.size() == 1) return out;
+  std::vector<rsd::Curve> curves;
+  double spray_end = 0, wall = 0, steps = 0;
+  bool every_spray_ended = true;
+  for (const ScaleRun& r : runs) {
+    if (r.stopped_by_guard) return r;
+    curves.push_back(r.curve);
+    every_spray_ended = every_spray_ended && r.spray_end_revolutions.has_value();
+    spray_end += r.spray_end_revolutions.value_or(0.0);
+    wall += r.wall_s, steps += r.particle_steps;
+  }
+  const double n = static_cast<double>(runs.size());
+  out.curve = mean_curve(curves);
+  out.spray_end_revolutions =
+      every_spray_ended ? std::optional<double>(spray_end / n) : std::nullopt;
+  out.wall_s = wall / n;
+  out.particle_steps = steps / n;
   return out;
 }
 
@@ -236,6 +261,7 @@ json analyse_bench(const BenchInput& in) {
   for (std::size_t i = 0; i < in.settings.size(); ++i) {
     const KnobSetting& k = in.settings[i];
     json row = {{"knob", k.knob}, {"setting", k.setting}, {"option", k.option},
+                {"seeds", i == 0 ? static_cast<int>(replicates) : k.seeds},
                 {"fidelity", to_json(k.fidelity)}};
     if (i > 0 && (in.knobs[i - 1][0].stopped_by_guard || in.knobs[i - 1][1].stopped_by_guard)) {
       rows.push_back(guard_row(std::move(row), in.knobs[i - 1]));

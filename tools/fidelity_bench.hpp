@@ -12,6 +12,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct KnobSetting {
   std::string setting;  // as the verify option takes it
   std::string option;   // the verify option that gives it ("" for the reference)
   dem::Fidelity fidelity;
+  // Knob runs with seeds of their own, compared by their mean curve. verify's default row runs
+  // as many as verify runs fillings, since what verify judges is their mean.
+  int seeds = 1;
 };
 
 // The direct coupled run spelled out field by field, so that a later change of verify's defaults
@@ -62,6 +66,11 @@ struct ScaleRun {
 };
 
 inline constexpr std::array<const char*, 2> scale_names{"lab", "plant"};
+
+// One setting's runs of one scale (other seeds) as one: their mean curve and spray end, and the
+// wall time and work of one run (so that a speed-up stays per run, as the reference's is); a
+// guard's stop in any of them stops the setting.
+ScaleRun mean_of_seeds(std::span<const ScaleRun> runs);
 
 struct BenchInput {
   std::vector<KnobSetting> settings;  // settings[0] is the reference

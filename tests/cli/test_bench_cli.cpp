@@ -53,6 +53,12 @@ void check_table(const QuickBench& b) {
   const json& rows = j["rows"];
   REQUIRE(rows.size() == 5);  // the reference, three knob settings and verify's default
   CHECK(rows[4]["knob"] == "verify default");
+  // verify judges the mean of its fillings (2 by default), so its row is the mean of as many
+  // seeds; the reference row is the mean of the replicates; a knob setting is one run.
+  CHECK(rows[4]["seeds"] == 2);
+  CHECK(rows[0]["seeds"] == 2);
+  CHECK(rows[1]["seeds"] == 1);
+  CHECK_THAT(rows[4]["setting"].get<std::string>(), Catch::Contains("mean of 2 fillings"));
   for (const json& r : rows) {
     INFO(r["knob"]);
     for (const char* key : {"knob", "setting", "option", "fidelity", "wall_time_s", "speed_up",
