@@ -344,16 +344,20 @@ json analyse_bench(const BenchInput& in) {
 
 std::string bench_table(const json& b) {
   std::string out;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-20s %-9s %9s %8s %10s %10s %12s %7s %5s\n", "knob",
+  char line[512];
+  // The setting column as wide as its longest entry, so that verify's default lines up.
+  int width = 9;
+  for (const json& r : b["rows"])
+    width = std::max(width, static_cast<int>(r["setting"].get<std::string>().size()));
+  std::snprintf(line, sizeof line, "%-20s %-*s %9s %8s %10s %10s %12s %7s %5s\n", "knob", width,
                 "setting", "wall s", "speed-up", "|dRSD| lab", "plant", "d rev to 0.1",
                 "floor?", "front");
   out += line;
   for (const json& r : b["rows"]) {
     if (r.contains("stopped_by_guard")) {
       const json& g = r["stopped_by_guard"];
-      std::snprintf(line, sizeof line, "%-20s %-9s a guard stopped the run at %s (unstable here)\n",
-                    r["knob"].get<std::string>().c_str(), r["setting"].get<std::string>().c_str(),
+      std::snprintf(line, sizeof line, "%-20s %-*s a guard stopped the run at %s (unstable here)\n",
+                    r["knob"].get<std::string>().c_str(), width, r["setting"].get<std::string>().c_str(),
                     g["lab"].is_null() ? "the plant" : g["plant"].is_null() ? "the lab" : "both scales");
       out += line;
       continue;
@@ -367,8 +371,8 @@ std::string bench_table(const json& b) {
       rev = number(std::round(worst * 10) / 10);
       if (dr["lab"].is_null() != dr["plant"].is_null()) rev += "*";
     }
-    std::snprintf(line, sizeof line, "%-20s %-9s %9.1f %8.2f %10.4f %10.4f %12s %7s %5s\n",
-                  r["knob"].get<std::string>().c_str(), r["setting"].get<std::string>().c_str(),
+    std::snprintf(line, sizeof line, "%-20s %-*s %9.1f %8.2f %10.4f %10.4f %12s %7s %5s\n",
+                  r["knob"].get<std::string>().c_str(), width, r["setting"].get<std::string>().c_str(),
                   r["wall_time_s"].get<double>(), r["speed_up"].get<double>(),
                   r["max_abs_drsd"]["lab"].get<double>(), r["max_abs_drsd"]["plant"].get<double>(),
                   rev.c_str(), r["within_noise_floor"].get<bool>() ? "within" : "above",
