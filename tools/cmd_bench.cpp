@@ -98,9 +98,8 @@ void check_knobs(const BenchOptions& o) {
 struct Planned {
   std::size_t setting;
   int scale;
-  int replicate;  // -1: a knob run
+  int run;  // the reference's replicate, or which of a knob setting's seeds
   dem::DrumScene built;
-  int knob_seed = 0;  // of a knob run: which of its setting's seeds
 };
 
 ScaleRun scale_run(const RunResult& r, const Planned& p) {
@@ -108,7 +107,7 @@ ScaleRun scale_run(const RunResult& r, const Planned& p) {
   s.particles = p.built.scene.particle_count.value_or(0);
   if (r.stopped_by_guard) {
     // The reference must run: without it there is nothing to compare with.
-    if (p.replicate >= 0) throw dem::GuardTripped(*r.stopped_by_guard);
+    if (p.setting == 0) throw dem::GuardTripped(*r.stopped_by_guard);
     s.stopped_by_guard = *r.stopped_by_guard;
     return s;
   }
@@ -176,8 +175,8 @@ void run_bench(BenchOptions o) {
         // Seeds of their own, so that a knob run is as independent of the reference replicates
         // as they are of each other (the noise floor is measured that way).
         for (int k = 0; k < knobs[i].seeds; ++k)
-          planned.push_back({i, s, -1, dem::scene_for_drum(drum, knobs[i].fidelity, settings,
-                                                           seed_of(o.replicates + k)), k});
+          planned.push_back({i, s, k, dem::scene_for_drum(drum, knobs[i].fidelity, settings,
+                                                          seed_of(o.replicates + k))});
       }
     }
 
@@ -226,15 +225,9 @@ void run_bench(BenchOptions o) {
   for (std::size_t n = 0; n < order.size(); ++n) {
     const Planned& p = planned[order[n]];
     const ScaleRun r = scale_run(done[n], p);
-    if (p.replicate >= 0) {
-      auto& reps = in.reference[p.scale];
-      if (reps.size() <= static_cast<std::size_t>(p.replicate)) reps.resize(p.replicate + 1);
-      reps[p.replicate] = r;
-    } else {
-      auto& seeds = knob_runs[p.setting - 1][p.scale];
-      if (seeds.size() <= static_cast<std::size_t>(p.knob_seed)) seeds.resize(p.knob_seed + 1);
-      seeds[p.knob_seed] = r;
-    }
+    auto& runs = p.setting == 0 ? in.reference[p.scale] : knob_runs[p.setting - 1][p.scale];
+    if (runs.size() <= static_cast<std::size_t>(p.run)) runs.resize(p.run + 1);
+    runs[p.run] = r;
   }
   for (const auto& runs : knob_runs) in.knobs.push_back({mean_of_seeds(runs[0]), mean_of_seeds(runs[1])});
   json bench = analyse_bench(in);

@@ -204,10 +204,10 @@ RunResult run_scene(const dem::Scene& scene, const RunOptions& options) {
     // A run without a checkpoint stops too (nothing saved), so that a signal or another run's
     // failure ends a batch of them rather than waiting for all to finish.
     if (cp.stop_requested && cp.stop_requested()) {
-      if (cp.path.empty()) throw RunInterrupted("interrupted at " + num(sim.revolutions()) + " rev");
+      const std::string where = "interrupted at " + num(sim.revolutions()) + " rev";
+      if (cp.path.empty()) throw RunInterrupted(where);
       save();
-      throw RunInterrupted("interrupted at " + num(sim.revolutions()) + " rev; checkpoint " +
-                           cp.path + ".state.json");
+      throw RunInterrupted(where + "; checkpoint " + cp.path + ".state.json");
     }
     if (!cp.path.empty() && seconds_since(last_checkpoint) >= cp.every_wall_s) {
       save();
