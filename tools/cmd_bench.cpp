@@ -16,7 +16,9 @@
 #include <cstdlib>
 #include <ctime>
 #include <memory>
+#include <numbers>
 #include <numeric>
+#include <stdexcept>
 #include <thread>
 
 namespace scaleup::cli {
@@ -36,12 +38,15 @@ using nlohmann::json;
 
 struct BenchOptions {
   std::string input_file, out_dir = "bench", settle, reference_file;
-  std::vector<std::string> knobs{"all"};
+  std::vector<std::string> knobs{"all"}, rejudge;
   double scale = 2.0;
   int replicates = 3, cores = 0;
   long seed = 1;
   bool quick = false;
 };
+
+// As many seeds as the setting with the most runs takes (verify's fillings), and room to spare.
+constexpr std::size_t max_knob_seeds = 16;
 
 constexpr Limits plant_scale_limits{1, scale_limits.high, true, false, "", 1.0,
                                     "the plant is the larger drum"};
@@ -93,6 +98,19 @@ void check_knobs(const BenchOptions& o) {
   }
   if (o.knobs == std::vector<std::string>{"none"} && !o.reference_file.empty())
     fail("with --reference there would be nothing to run");
+  if (!o.rejudge.empty() && o.knobs != std::vector<std::string>{"all"})
+    fail("--rejudge judges the rows stored and runs no knob; give one of the two");
+}
+
+// Knob runs take the lowest seeds from the first on that no replicate took, so that each is as
+// independent of the replicates as they are of each other (the floor is measured that way): a
+// reference extended by replicates of later seeds leaves the earlier knob runs' seeds as they were.
+std::vector<long> seeds_of_knob_runs(const std::vector<long>& replicate_seeds, long first) {
+  std::vector<long> out;
+  for (long seed = first; out.size() < max_knob_seeds; ++seed)
+    if (std::find(replicate_seeds.begin(), replicate_seeds.end(), seed) == replicate_seeds.end())
+      out.push_back(seed);
+  return out;
 }
 
 struct Planned {
@@ -129,8 +147,21 @@ ScaleRun scale_run(const RunResult& r, const Planned& p) {
   return s;
 }
 
-void run_bench(BenchOptions o) {
-  const auto start = std::chrono::steady_clock::now();
+// What the bench compares, read and checked before any run starts: the lab case and its plant,
+// the settings, the reference's replicates (stored or to run) and the knob rows to judge again.
+struct BenchSetup {
+  double settle_s = 0;
+  json input, identity;
+  dem::ModelSettings settings;
+  DrumSetting lab, plant;
+  std::vector<KnobSetting> knobs;  // knobs[0] is the reference
+  StoredReference stored;          // its runs empty where the replicates are still to run
+  std::vector<long> knob_seeds;
+  std::size_t most_seeds = 1;      // the most runs any knob setting takes
+  std::vector<StoredKnobRow> rejudged;
+};
+
+BenchSetup set_up_bench(BenchOptions& o) {
   // The numeric options were checked while the command line was parsed (add_bench_command).
   if (o.out_dir.empty()) throw InputError("--out = \"\": give a directory");
   if (o.input_file.empty()) {
@@ -138,47 +169,71 @@ void run_bench(BenchOptions o) {
     if (!o.quick && o.reference_file.empty()) o.reference_file = full_reference;
   }
   if (o.settle.empty()) o.settle = o.quick ? "0.2 s" : "1 s";
-  const double settle = option_value("--settle", o.settle, Dimension::time, 1.0, settle_limits);
+  BenchSetup b;
+  b.settle_s = option_value("--settle", o.settle, Dimension::time, 1.0, settle_limits);
   check_knobs(o);
 
   json dem_block;
-  const json input = read_json_file(o.input_file);
-  const json lib_input = dem::without_dem_block(input, dem_block);
-  const dem::ModelSettings settings = dem::read_model_settings(dem_block);
-  const DrumSetting lab = read_drum_setting(lib_input);
+  b.input = read_json_file(o.input_file);
+  const json lib_input = dem::without_dem_block(b.input, dem_block);
+  b.settings = dem::read_model_settings(dem_block);
+  b.lab = read_drum_setting(lib_input);
   PlantRequest request;
   request.scale = o.scale;
-  const DrumSetting plant = design_plant(lab, request).plant;
+  b.plant = design_plant(b.lab, request).plant;
 
-  const KnobScene knob_scene{lab.material.particle_diameter_m, lab.diameter_m};
-  std::vector<KnobSetting> knobs = knob_settings(direct_reference(settle), knob_scene, o.quick);
-  if (o.knobs != std::vector<std::string>{"all"}) knobs = select_knobs(std::move(knobs), o.knobs);
-  const json identity = reference_identity(input, o.scale, to_json(knobs[0].fidelity),
-                                           to_json(settings), o.seed);
-  // A stored reference is read (and refused) before any run starts.
-  ReferenceRuns stored;
+  const KnobScene knob_scene{b.lab.material.particle_diameter_m, b.lab.diameter_m};
+  b.knobs = knob_settings(direct_reference(b.settle_s), knob_scene, o.quick);
+  if (o.knobs != std::vector<std::string>{"all"}) b.knobs = select_knobs(std::move(b.knobs), o.knobs);
+  b.identity = reference_identity(b.input, o.scale, to_json(b.knobs[0].fidelity),
+                                  to_json(b.settings), o.seed);
   if (!o.reference_file.empty()) {
-    stored = read_stored_reference(o.reference_file, identity);
-    o.replicates = static_cast<int>(std::min(stored[0].size(), stored[1].size()));
-    for (auto& runs : stored) runs.resize(static_cast<std::size_t>(o.replicates));
+    b.stored = read_stored_reference(o.reference_file, b.identity);
+    o.replicates = static_cast<int>(b.stored.seeds.size());
+  } else {
+    for (int k = 0; k < o.replicates; ++k) b.stored.seeds.push_back(o.seed + k);
   }
+  b.knob_seeds = seeds_of_knob_runs(b.stored.seeds, o.seed);
+  const std::array<double, 2> revolutions_per_s{b.lab.speed_rad_per_s / (2 * std::numbers::pi),
+                                                b.plant.speed_rad_per_s / (2 * std::numbers::pi)};
+  for (const std::string& file : o.rejudge)
+    for (StoredKnobRow& r : read_stored_knob_rows(file, b.identity, b.knobs, b.knob_seeds, revolutions_per_s))
+      b.rejudged.push_back(std::move(r));
+  if (!o.rejudge.empty()) {
+    b.knobs.resize(1);
+    for (const StoredKnobRow& r : b.rejudged) b.knobs.push_back(r.setting);
+  }
+  for (std::size_t i = 1; i < b.knobs.size(); ++i)
+    b.most_seeds = std::max(b.most_seeds, static_cast<std::size_t>(b.knobs[i].seeds));
+  if (b.most_seeds > b.knob_seeds.size())
+    throw std::logic_error("bench fidelity: a setting has more seeds than are set aside");
+  return b;
+}
+
+// The runs still to make: the replicates where none are stored, and each knob setting's seeds
+// unless its rows are judged again.
+std::vector<Planned> plan_bench(const BenchOptions& o, const BenchSetup& b) {
   std::vector<Planned> planned;
-  const auto seed_of = [&](int k) { return static_cast<std::uint64_t>(o.seed + k); };
-  for (std::size_t i = 0; i < knobs.size(); ++i)
+  const auto scene = [&](std::size_t i, int s, long seed) {
+    return dem::scene_for_drum(s == 0 ? b.lab : b.plant, b.knobs[i].fidelity, b.settings,
+                               static_cast<std::uint64_t>(seed));
+  };
+  for (std::size_t i = 0; i < b.knobs.size(); ++i)
     for (int s = 0; s < 2; ++s) {
-      const DrumSetting& drum = s == 0 ? lab : plant;
-      if (i == 0) {
-        if (!o.reference_file.empty()) continue;
-        for (int k = 0; k < o.replicates; ++k)
-          planned.push_back({i, s, k, dem::scene_for_drum(drum, knobs[i].fidelity, settings, seed_of(k))});
-      } else {
-        // Seeds of their own, so that a knob run is as independent of the reference replicates
-        // as they are of each other (the noise floor is measured that way).
-        for (int k = 0; k < knobs[i].seeds; ++k)
-          planned.push_back({i, s, k, dem::scene_for_drum(drum, knobs[i].fidelity, settings,
-                                                          seed_of(o.replicates + k))});
+      if (i == 0 && o.reference_file.empty()) {
+        for (int k = 0; k < o.replicates; ++k) planned.push_back({i, s, k, scene(i, s, b.stored.seeds[k])});
+      } else if (i > 0 && o.rejudge.empty()) {
+        for (int k = 0; k < b.knobs[i].seeds; ++k) planned.push_back({i, s, k, scene(i, s, b.knob_seeds[k])});
       }
     }
+  return planned;
+}
+
+void run_bench(BenchOptions o) {
+  const auto start = std::chrono::steady_clock::now();
+  const BenchSetup setup = set_up_bench(o);
+  const std::vector<KnobSetting>& knobs = setup.knobs;
+  const std::vector<Planned> planned = plan_bench(o, setup);
 
   std::vector<RunJob> jobs;
   for (const Planned& p : planned) {
@@ -212,7 +267,7 @@ void run_bench(BenchOptions o) {
     BatchProgress progress(sorted.size());
     BatchOptions batch{1e9, false, progress.progress()};
     batch.guard_stops_run_only = true;
-    done = run_jobs(sorted, plan, batch);
+    if (!sorted.empty()) done = run_jobs(sorted, plan, batch);
   } catch (const RunInterrupted&) {
     std::fprintf(stderr, "scaleup: bench stopped by a signal; nothing written\n");
     std::exit(130);
@@ -220,8 +275,8 @@ void run_bench(BenchOptions o) {
 
   BenchInput in;
   in.settings = knobs;
-  in.reference = stored;
-  std::vector<std::array<std::vector<ScaleRun>, 2>> knob_runs(knobs.size() - 1);
+  in.reference = setup.stored.runs;
+  std::vector<std::array<std::vector<ScaleRun>, 2>> knob_runs(o.rejudge.empty() ? knobs.size() - 1 : 0);
   for (std::size_t n = 0; n < order.size(); ++n) {
     const Planned& p = planned[order[n]];
     const ScaleRun r = scale_run(done[n], p);
@@ -230,28 +285,35 @@ void run_bench(BenchOptions o) {
     runs[p.run] = r;
   }
   for (const auto& runs : knob_runs) in.knobs.push_back({mean_of_seeds(runs[0]), mean_of_seeds(runs[1])});
+  for (const StoredKnobRow& r : setup.rejudged) in.knobs.push_back(r.runs);
   json bench = analyse_bench(in);
   json scenes;
   for (int s = 0; s < 2; ++s)
     scenes[scale_names[s]] =
-        dem::scene_for_drum(s == 0 ? lab : plant, knobs[0].fidelity, settings, seed_of(0))
+        dem::scene_for_drum(s == 0 ? setup.lab : setup.plant, knobs[0].fidelity, setup.settings,
+                            static_cast<std::uint64_t>(setup.stored.seeds[0]))
             .description;
-  bench["reference"] = {{"input_file", o.input_file}, {"input", input}, {"scale", o.scale},
+  const auto& knob_seeds = setup.knob_seeds;
+  bench["reference"] = {{"input_file", o.input_file}, {"input", setup.input}, {"scale", o.scale},
                         {"fidelity", to_json(knobs[0].fidelity)}, {"scenes", scenes},
-                        {"dem", to_json(settings)},
-                        {"seeds", {{"replicates", {o.seed, o.seed + o.replicates - 1}},
-                                   {"knob_runs", o.seed + o.replicates},
-                                   {"knob_runs_rule", "a setting of several seeds runs knob_runs "
-                                                      "+ k, k < its seeds"}}},
-                        {"stored_file", o.reference_file.empty() ? json() : json(o.reference_file)}};
+                        {"dem", to_json(setup.settings)},
+                        {"seeds", {{"replicates", setup.stored.seeds},
+                                   {"knob_runs", std::vector<long>(knob_seeds.begin(),
+                                                                   knob_seeds.begin() + setup.most_seeds)},
+                                   {"knob_runs_rule", "run k of a knob setting has knob_runs[k]: "
+                                                      "the lowest seeds from --seed on that no "
+                                                      "replicate has"}}},
+                        {"stored_file", o.reference_file.empty() ? json() : json(o.reference_file)},
+                        {"rejudged_files", o.rejudge}};
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.reference_file.empty()) {
-    const json made_by = {{"command", command_text(o, settle)}, {"scaleup_version", SCALEUP_VERSION},
+    const json made_by = {{"command", command_text(o, setup.settle_s)}, {"scaleup_version", SCALEUP_VERSION},
                           {"finished_utc", utc_now_text()}, {"bench_wall_time_s", wall},
                           {"runs_at_a_time", plan.workers}, {"cores", cores}};
     write_file_atomically(o.out_dir + "/reference.json",
-                          stored_reference_json(in.reference, identity, made_by).dump(1) + "\n");
+                          stored_reference_json({in.reference, setup.stored.seeds}, setup.identity, made_by)
+                                  .dump(1) + "\n");
   }
   bench["timings"] = {{"total_wall_time_s", wall}, {"runs", jobs.size()},
                       {"workers", plan.workers}, {"cores", cores},
@@ -305,8 +367,15 @@ void add_bench_command(CLI::App& app) {
   number_in(f->add_option("--scale", o->scale, "plant / lab diameter ratio (default 2)"),
             plant_scale_limits);
   whole_in(f->add_option("--seed", o->seed,
-                         "replicate k uses seed + k, knob runs seed + replicates"),
+                         "replicate k uses seed + k, knob runs the lowest seeds from seed on "
+                         "that no replicate uses"),
            0, max_seed);
+  f->add_option("--rejudge", o->rejudge,
+                "fidelity.json files of earlier benches of the same lab case, scale and settings: "
+                "their knob rows judged again against this bench's reference, none rerun "
+                "(comma-separated)")
+      ->delimiter(',')
+      ->type_name("FILES");
   quantity_in(f->add_option("--settle", o->settle,
                             "longest settling (default 1 s; 0.2 s with --quick)"),
               Dimension::time, settle_limits);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <span>
 
 namespace scaleup::cli {
@@ -73,7 +74,19 @@ RevolutionDifference revolution_difference(const std::optional<double>& a,
   return {std::nullopt, !a && !b};
 }
 
-json curve_json(const rsd::Curve& c) { return {{"revolutions", c.revolutions}, {"rsd", c.rsd}}; }
+json curve_json(const rsd::Curve& c) {
+  return {{"revolutions", c.revolutions}, {"time_s", c.time_s}, {"rsd", c.rsd}};
+}
+
+// The floor is measured as one replicate against the mean of the n - 1 others: at each point a
+// difference of variance sigma^2 (1 + 1/(n - 1)) for independent runs of equal variance. A row of
+// k runs against the mean of all n differs by noise of variance sigma^2 (1/k + 1/n), and the
+// reference's mean is itself off by sigma^2 / n (k without bound). Such noise scales the whole
+// difference curve, and so its largest value, by the square root of the ratio of variances.
+double floor_scale(std::size_t replicates, double runs) {
+  const double n = static_cast<double>(replicates);
+  return std::sqrt((1.0 / runs + 1.0 / n) / (1.0 + 1.0 / (n - 1.0)));
+}
 
 // A setting a guard stopped at either scale: unstable on this scene, which is a result (the
 // edge of the knob's range), with no curve to compare and so no error and no place on the front.
@@ -218,10 +231,14 @@ json analyse_bench(const BenchInput& in) {
   std::array<rsd::Curve, 2> ref_mean;
   std::array<std::optional<double>, 2> ref_cross;
   json floor = {{"replicates", replicates},
-                {"rule", "the largest max |dRSD| (and |d revolutions to RSD 0.1|) of one "
-                         "reference replicate from the mean of the others: what an independent "
-                         "run of the reference itself differs by. Knob runs use a seed no "
-                         "replicate uses, so they are compared on the same footing."}};
+                {"rule", "max_abs_drsd and d_revolutions_to_rsd_0.1: the largest max |dRSD| (and "
+                         "|d revolutions to RSD 0.1|) of one reference replicate from the mean of "
+                         "the others, what an independent run differs by. Knob runs use seeds no "
+                         "replicate uses. A row of k runs is judged by this floor times "
+                         "sqrt((1/k + 1/n) / (1 + 1/(n - 1))) for n replicates (its own noise and "
+                         "the reference mean's, each run independent and of equal variance); "
+                         "reference_mean_*: the same for the reference's mean alone, "
+                         "sqrt((n - 1)) / n, how far it may lie from the mean of endless runs."}};
   std::array<double, 2> start{0, 0};
   for (int s = 0; s < 2; ++s) {
     double spray_end = 0;
@@ -248,6 +265,10 @@ json analyse_bench(const BenchInput& in) {
     }
     floor["max_abs_drsd"][scale_names[s]] = worst;
     floor["d_revolutions_to_rsd_0.1"][scale_names[s]] = opt(worst_rev);
+    const double alone = floor_scale(replicates, std::numeric_limits<double>::infinity());
+    floor["reference_mean_max_abs_drsd"][scale_names[s]] = worst * alone;
+    floor["reference_mean_d_revolutions_to_rsd_0.1"][scale_names[s]] =
+        opt(worst_rev ? std::optional<double>(*worst_rev * alone) : std::nullopt);
   }
 
   double ref_wall = 0, ref_steps = 0;
@@ -269,6 +290,7 @@ json analyse_bench(const BenchInput& in) {
     }
     double wall = ref_wall, steps = ref_steps, error = 0;
     bool within = true;
+    const double scale = floor_scale(replicates, row["seeds"].get<double>());
     for (int s = 0; s < 2; ++s) {
       const char* name = scale_names[s];
       const rsd::Curve c =
@@ -277,18 +299,26 @@ json analyse_bench(const BenchInput& in) {
       const std::optional<double> cross = to_threshold(c);
       const RevolutionDifference d = revolution_difference(cross, ref_cross[s]);
       const json& rev_floor = floor["d_revolutions_to_rsd_0.1"][name];
+      const double drsd_floor = scale * floor["max_abs_drsd"][name].get<double>();
+      const bool rev_measured = rev_floor.is_number();
+      const double rev_noise = rev_measured ? scale * rev_floor.get<double>() : 0.0;
+      row["noise_floor"]["max_abs_drsd"][name] = drsd_floor;
+      row["noise_floor"]["d_revolutions_to_rsd_0.1"][name] = rev_measured ? json(rev_noise) : json();
       // Issue 6: at most 0.02 in RSD, or within the replicate noise where that is larger.
-      const double tolerance = std::max(absolute_tolerance, floor["max_abs_drsd"][name].get<double>());
+      const double tolerance = std::max(absolute_tolerance, drsd_floor);
       row["tolerance"][name] = tolerance;
       within = within && e <= tolerance && d.comparable &&
-               (!d.value || rev_floor.is_null() || *d.value <= rev_floor.get<double>());
+               (!d.value || !rev_measured || *d.value <= rev_noise);
       error = std::max(error, e);
       row["max_abs_drsd"][name] = e;
       row["revolutions_to_rsd_0.1"][name] = opt(cross);
       row["d_revolutions_to_rsd_0.1"][name] = opt(d.value);
       row["curves"][name] = curve_json(c);
       row["particles"][name] = i == 0 ? in.reference[s][0].particles : in.knobs[i - 1][s].particles;
-      if (i > 0) row["wall_time_s_by_scale"][name] = in.knobs[i - 1][s].wall_s;
+      if (i > 0) {
+        row["wall_time_s_by_scale"][name] = in.knobs[i - 1][s].wall_s;
+        row["particle_steps_by_scale"][name] = in.knobs[i - 1][s].particle_steps;
+      }
     }
     if (i > 0) {
       wall = steps = 0;
@@ -349,9 +379,9 @@ std::string bench_table(const json& b) {
   int width = 9;
   for (const json& r : b["rows"])
     width = std::max(width, static_cast<int>(r["setting"].get<std::string>().size()));
-  std::snprintf(line, sizeof line, "%-20s %-*s %9s %8s %10s %10s %12s %7s %5s\n", "knob", width,
-                "setting", "wall s", "speed-up", "|dRSD| lab", "plant", "d rev to 0.1",
-                "floor?", "front");
+  std::snprintf(line, sizeof line, "%-20s %-*s %5s %9s %8s %10s %10s %12s %7s %5s\n", "knob",
+                width, "setting", "runs", "wall s", "speed-up", "|dRSD| lab", "plant",
+                "d rev to 0.1", "floor?", "front");
   out += line;
   for (const json& r : b["rows"]) {
     if (r.contains("stopped_by_guard")) {
@@ -371,9 +401,9 @@ std::string bench_table(const json& b) {
       rev = number(std::round(worst * 10) / 10);
       if (dr["lab"].is_null() != dr["plant"].is_null()) rev += "*";
     }
-    std::snprintf(line, sizeof line, "%-20s %-*s %9.1f %8.2f %10.4f %10.4f %12s %7s %5s\n",
+    std::snprintf(line, sizeof line, "%-20s %-*s %5d %9.1f %8.2f %10.4f %10.4f %12s %7s %5s\n",
                   r["knob"].get<std::string>().c_str(), width, r["setting"].get<std::string>().c_str(),
-                  r["wall_time_s"].get<double>(), r["speed_up"].get<double>(),
+                  r.value("seeds", 1), r["wall_time_s"].get<double>(), r["speed_up"].get<double>(),
                   r["max_abs_drsd"]["lab"].get<double>(), r["max_abs_drsd"]["plant"].get<double>(),
                   rev.c_str(), r["within_noise_floor"].get<bool>() ? "within" : "above",
                   r["pareto_front"].get<bool>() ? "*" : "");
@@ -390,6 +420,12 @@ std::string bench_table(const json& b) {
                 f["replicates"].get<std::size_t>(), f["max_abs_drsd"]["lab"].get<double>(),
                 f["max_abs_drsd"]["plant"].get<double>(), rev_floor("lab").c_str(),
                 rev_floor("plant").c_str());
+  out += line;
+  std::snprintf(line, sizeof line,
+                "the reference's mean is known to |dRSD| lab %.4f, plant %.4f; a row of k runs is "
+                "judged by the floor x sqrt((1/k + 1/n) / (1 + 1/(n - 1))) (n replicates), at least 0.02\n",
+                f["reference_mean_max_abs_drsd"]["lab"].get<double>(),
+                f["reference_mean_max_abs_drsd"]["plant"].get<double>());
   out += line;
   out += "(d rev: the larger of lab and plant; * where only one scale's curve and the "
          "reference's both reach 0.1)\n";

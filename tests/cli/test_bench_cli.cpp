@@ -9,6 +9,7 @@
 #include "cli/svg_xml.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -89,6 +90,19 @@ void check_table(const QuickBench& b) {
   CHECK(j["recommended"]["knob"].is_string());
   CHECK(j["recommended"]["rule"].get<std::string>().find("noise floor") != std::string::npos);
 
+  // A row of k runs against the mean of n replicates is judged by the floor (one replicate
+  // against the mean of the n - 1 others) times sqrt((1/k + 1/n) / (1 + 1/(n - 1))), the ratio
+  // of the two differences' variances for independent runs: with n = 2, sqrt(3/4) for one run,
+  // sqrt(1/2) for verify's two, and sqrt(1/4) for the reference's mean alone.
+  for (const char* s : {"lab", "plant"}) {
+    const double one = j["noise_floor"]["max_abs_drsd"][s].get<double>();
+    CHECK(j["noise_floor"]["reference_mean_max_abs_drsd"][s].get<double>() == Approx(0.5 * one));
+    CHECK(rows[1]["noise_floor"]["max_abs_drsd"][s].get<double>() == Approx(std::sqrt(0.75) * one));
+    CHECK(rows[4]["noise_floor"]["max_abs_drsd"][s].get<double>() == Approx(std::sqrt(0.5) * one));
+    CHECK(rows[4]["tolerance"][s].get<double>() == Approx(std::max(0.02, std::sqrt(0.5) * one)));
+    CHECK(rows[4]["particle_steps_by_scale"][s].get<double>() > 0);
+  }
+
   CHECK(b.run.out.find("reference") != std::string::npos);
   CHECK(b.run.out.find("noise floor (2 replicates)") != std::string::npos);
   CHECK(b.run.out.find("recommended default for verify: ") != std::string::npos);
@@ -142,6 +156,71 @@ TEST_CASE("bench fidelity --reference reads the replicates it wrote instead of r
   CHECK(again["rows"][1]["knob"] == "verify default");
   CHECK(again["rows"][1]["curves"] == first["rows"][4]["curves"]);
   CHECK(again["rows"][1]["max_abs_drsd"] == first["rows"][4]["max_abs_drsd"]);
+
+  // The first bench's knob rows judged again without a run: the same rows, errors and floors.
+  const fs::path rj = fresh("bench_cli", "rejudged");
+  const Run same = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
+                                "--reference", stored.string(), "--rejudge",
+                                (b.dir / "fidelity.json").string(), "--out", rj.string()});
+  INFO(same.err);
+  REQUIRE(same.exit_code == 0);
+  CHECK(same.err.find("0 runs") != std::string::npos);
+  const json judged = json::parse(slurp(rj / "fidelity.json"));
+  CHECK(judged["noise_floor"] == first["noise_floor"]);
+  REQUIRE(judged["rows"].size() == first["rows"].size());
+  for (std::size_t i = 1; i < first["rows"].size(); ++i) {
+    INFO(first["rows"][i]["knob"]);
+    for (const char* key : {"knob", "setting", "seeds", "max_abs_drsd", "d_revolutions_to_rsd_0.1",
+                            "noise_floor", "within_noise_floor", "wall_time_s", "particle_steps"})
+      CHECK(judged["rows"][i][key] == first["rows"][i][key]);
+  }
+
+  // Against a reference of three replicates (the third a copy of the first under a seed of its
+  // own) the floor is the three's, and the knob rows, whose seeds are 3 and 4, still fit: the
+  // added replicate took seed 5.
+  json three = ref;
+  for (const char* s : {"lab", "plant"}) three["runs"][s].push_back(three["runs"][s][0]);
+  three["replicate_seeds"] = {1, 2, 5};
+  const fs::path three_file = rj / "three.json";
+  std::ofstream(three_file) << three.dump();
+  const Run more = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
+                                "--reference", three_file.string(), "--rejudge",
+                                (b.dir / "fidelity.json").string(), "--out", rj.string()});
+  INFO(more.err);
+  REQUIRE(more.exit_code == 0);
+  const json judged3 = json::parse(slurp(rj / "fidelity.json"));
+  CHECK(judged3["noise_floor"]["replicates"] == 3);
+  CHECK(judged3["reference"]["seeds"]["replicates"] == json({1, 2, 5}));
+  CHECK(judged3["reference"]["seeds"]["knob_runs"][0] == 3);
+
+  // Knob rows whose seeds a replicate now has are refused, and so are rows of another scene.
+  three["replicate_seeds"] = {1, 2, 3};
+  std::ofstream(three_file) << three.dump();
+  const Run clash = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
+                                 "--reference", three_file.string(), "--rejudge",
+                                 (b.dir / "fidelity.json").string(), "--out", (rj / "x").string()});
+  CHECK(clash.exit_code == 2);
+  CHECK(clash.out.empty());
+  CHECK(clash.err.find("reference.seeds.knob_runs") != std::string::npos);
+  json other = first;
+  other["reference"]["scale"] = 2.0;
+  other["rows"][1]["fidelity"]["rayleigh_fraction"] = 0.123;
+  const fs::path other_file = rj / "other.json";
+  std::ofstream(other_file) << other.dump();
+  const Run scene = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
+                                 "--reference", stored.string(), "--rejudge", other_file.string(),
+                                 "--out", (rj / "x").string()});
+  CHECK(scene.exit_code == 2);
+  CHECK(scene.err.find("reference.scale") != std::string::npos);
+  other["reference"]["scale"] = 1.5;
+  std::ofstream(other_file) << other.dump();
+  const Run row = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
+                               "--reference", stored.string(), "--rejudge", other_file.string(),
+                               "--out", (rj / "x").string()});
+  CHECK(row.exit_code == 2);
+  CHECK(row.err.find("rows[1].fidelity") != std::string::npos);
+  CHECK(std::count(row.err.begin(), row.err.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(rj / "x" / "fidelity.json"));
 }
 
 TEST_CASE("bench fidelity refuses a stored reference it cannot use, naming the key", "[bench]") {
@@ -170,6 +249,12 @@ TEST_CASE("bench fidelity refuses a stored reference it cannot use, naming the k
        "weight"},
       {"no identity", [](json& j) { j.erase("identity"); }, {"--scale", "1.5"},
        "identity: missing"},
+      {"a seed twice", [](json& j) { j["replicate_seeds"] = {1, 1}; }, {"--scale", "1.5"},
+       "replicate_seeds"},
+      {"a seed short", [](json& j) { j["replicate_seeds"] = {1}; }, {"--scale", "1.5"},
+       "replicate_seeds"},
+      {"a lab run more than the plant", [](json& j) { j["runs"]["lab"].push_back(j["runs"]["lab"][0]); },
+       {"--scale", "1.5"}, "runs.plant"},
   };
   for (const Bad& c : cases) {
     INFO(c.what);
@@ -201,6 +286,7 @@ TEST_CASE("bench fidelity refuses bad options with one line naming the option", 
       {{"--knobs", "shear"}, "--knobs = \"shear\""},
       {{"--knobs", "none,verify_default"}, "--knobs"},
       {{"--knobs", "none", "--reference", "r.json"}, "nothing to run"},
+      {{"--knobs", "verify_default", "--rejudge", "f.json"}, "--rejudge"},
   };
   for (const auto& [args, named] : cases) {
     std::vector<std::string> a = {"bench", "fidelity", quick_lab, "--quick", "--out", d.string()};
