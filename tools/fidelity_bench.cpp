@@ -226,7 +226,9 @@ std::vector<KnobSetting> select_knobs(std::vector<KnobSetting> settings,
 }
 
 json analyse_bench(const BenchInput& in) {
-  constexpr double absolute_tolerance = 0.02;
+  // verify's own stated tolerances: a setting within them and within the noise changes no figure
+  // verify judges by more than verify allows.
+  const rsd::VerdictOptions stated;
   const std::size_t replicates = in.reference[0].size();
   std::array<rsd::Curve, 2> ref_mean;
   std::array<std::optional<double>, 2> ref_cross;
@@ -304,11 +306,14 @@ json analyse_bench(const BenchInput& in) {
       const double rev_noise = rev_measured ? scale * rev_floor.get<double>() : 0.0;
       row["noise_floor"]["max_abs_drsd"][name] = drsd_floor;
       row["noise_floor"]["d_revolutions_to_rsd_0.1"][name] = rev_measured ? json(rev_noise) : json();
-      // Issue 6: at most 0.02 in RSD, or within the replicate noise where that is larger.
-      const double tolerance = std::max(absolute_tolerance, drsd_floor);
+      // Issue 6: at most 0.02 in RSD, or within the replicate noise where that is larger; in
+      // revolutions to RSD 0.1, verify's 10 % of the reference's, or the noise where larger.
+      const double tolerance = std::max(stated.rsd_tolerance, drsd_floor);
+      const double rev_tolerance =
+          std::max(stated.revolutions_tolerance * ref_cross[s].value_or(0.0), rev_noise);
       row["tolerance"][name] = tolerance;
-      within = within && e <= tolerance && d.comparable &&
-               (!d.value || !rev_measured || *d.value <= rev_noise);
+      row["revolution_tolerance"][name] = ref_cross[s] ? json(rev_tolerance) : json();
+      within = within && e <= tolerance && d.comparable && (!d.value || *d.value <= rev_tolerance);
       error = std::max(error, e);
       row["max_abs_drsd"][name] = e;
       row["revolutions_to_rsd_0.1"][name] = opt(cross);
@@ -366,8 +371,10 @@ json analyse_bench(const BenchInput& in) {
                                     chosen["setting"].get<std::string>())},
       {"speed_up", chosen["speed_up"]},
       {"rule", "the fastest point of the Pareto front whose errors at both scales are within "
-               "max(0.02, the replicate noise floor), and within the floor in revolutions to "
-               "RSD 0.1"}};
+               "max(" + number(stated.rsd_tolerance) + ", its noise floor) in RSD and max(" +
+               number(100 * stated.revolutions_tolerance) + " % of the reference's, its noise "
+               "floor) in revolutions to RSD 0.1 (verify's stated tolerances, "
+               "rsd::VerdictOptions)"}};
   return {{"noise_floor", floor}, {"rows", rows}, {"pareto_front", front},
           {"recommended", recommended}};
 }
@@ -379,8 +386,8 @@ std::string bench_table(const json& b) {
   int width = 9;
   for (const json& r : b["rows"])
     width = std::max(width, static_cast<int>(r["setting"].get<std::string>().size()));
-  std::snprintf(line, sizeof line, "%-20s %-*s %5s %9s %8s %10s %10s %12s %7s %5s\n", "knob",
-                width, "setting", "runs", "wall s", "speed-up", "|dRSD| lab", "plant",
+  std::snprintf(line, sizeof line, "%-20s %-*s %5s %9s %8s %7s %10s %10s %12s %7s %5s\n", "knob",
+                width, "setting", "runs", "wall s", "speed-up", "work x", "|dRSD| lab", "plant",
                 "d rev to 0.1", "floor?", "front");
   out += line;
   for (const json& r : b["rows"]) {
@@ -401,9 +408,10 @@ std::string bench_table(const json& b) {
       rev = number(std::round(worst * 10) / 10);
       if (dr["lab"].is_null() != dr["plant"].is_null()) rev += "*";
     }
-    std::snprintf(line, sizeof line, "%-20s %-*s %5d %9.1f %8.2f %10.4f %10.4f %12s %7s %5s\n",
+    std::snprintf(line, sizeof line, "%-20s %-*s %5d %9.1f %8.2f %7.2f %10.4f %10.4f %12s %7s %5s\n",
                   r["knob"].get<std::string>().c_str(), width, r["setting"].get<std::string>().c_str(),
                   r.value("seeds", 1), r["wall_time_s"].get<double>(), r["speed_up"].get<double>(),
+                  r["work_speed_up"].get<double>(),
                   r["max_abs_drsd"]["lab"].get<double>(), r["max_abs_drsd"]["plant"].get<double>(),
                   rev.c_str(), r["within_noise_floor"].get<bool>() ? "within" : "above",
                   r["pareto_front"].get<bool>() ? "*" : "");
@@ -423,9 +431,11 @@ std::string bench_table(const json& b) {
   out += line;
   std::snprintf(line, sizeof line,
                 "the reference's mean is known to |dRSD| lab %.4f, plant %.4f; a row of k runs is "
-                "judged by the floor x sqrt((1/k + 1/n) / (1 + 1/(n - 1))) (n replicates), at least 0.02\n",
+                "judged by the floor x sqrt((1/k + 1/n) / (1 + 1/(n - 1))) (n replicates), at "
+                "least verify's %g in RSD and %g %% in revolutions\n",
                 f["reference_mean_max_abs_drsd"]["lab"].get<double>(),
-                f["reference_mean_max_abs_drsd"]["plant"].get<double>());
+                f["reference_mean_max_abs_drsd"]["plant"].get<double>(),
+                rsd::VerdictOptions{}.rsd_tolerance, 100 * rsd::VerdictOptions{}.revolutions_tolerance);
   out += line;
   out += "(d rev: the larger of lab and plant; * where only one scale's curve and the "
          "reference's both reach 0.1)\n";

@@ -101,6 +101,14 @@ void check_table(const QuickBench& b) {
     CHECK(rows[4]["noise_floor"]["max_abs_drsd"][s].get<double>() == Approx(std::sqrt(0.5) * one));
     CHECK(rows[4]["tolerance"][s].get<double>() == Approx(std::max(0.02, std::sqrt(0.5) * one)));
     CHECK(rows[4]["particle_steps_by_scale"][s].get<double>() > 0);
+    // In revolutions to RSD 0.1: verify's 10 % of the reference's, or the noise where larger.
+    const json& crossed = rows[0]["revolutions_to_rsd_0.1"][s];
+    const json& rev_floor = rows[4]["noise_floor"]["d_revolutions_to_rsd_0.1"][s];
+    if (crossed.is_number())
+      CHECK(rows[4]["revolution_tolerance"][s].get<double>() ==
+            Approx(std::max(0.1 * crossed.get<double>(), rev_floor.is_number() ? rev_floor.get<double>() : 0.0)));
+    else
+      CHECK(rows[4]["revolution_tolerance"][s].is_null());
   }
 
   CHECK(b.run.out.find("reference") != std::string::npos);
