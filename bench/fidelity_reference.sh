@@ -91,7 +91,7 @@ else:
         j["runs"][scale] += new["runs"][scale]
     j["made_by"].setdefault("added", []).append(
         {k: new["made_by"].get(k) for k in ("command", "commit", "finished_utc", "bench_wall_time_s", "cores")}
-        | {"seeds": new_seeds})
+        | {"seeds": new_seeds, "regenerate": f"bash bench/fidelity_reference.sh --add {add} --seed {seed}"})
 tmp = target + ".tmp"
 with open(tmp, "w") as f:
     json.dump(j, f, indent=1)
