@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace scaleup_bench_cli {
@@ -167,9 +168,12 @@ TEST_CASE("bench fidelity --reference reads the replicates it wrote instead of r
 
   // The first bench's knob rows judged again without a run: the same rows, errors and floors.
   const fs::path rj = fresh("bench_cli", "rejudged");
-  const Run same = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
-                                "--reference", stored.string(), "--rejudge",
-                                (b.dir / "fidelity.json").string(), "--out", rj.string()});
+  const auto rejudge = [&](const fs::path& reference, const fs::path& rows, const fs::path& out) {
+    return run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5", "--reference",
+                        reference.string(), "--rejudge", rows.string(), "--out", out.string()});
+  };
+  const fs::path first_rows = b.dir / "fidelity.json";
+  const Run same = rejudge(stored, first_rows, rj);
   INFO(same.err);
   REQUIRE(same.exit_code == 0);
   CHECK(same.err.find("0 runs") != std::string::npos);
@@ -191,9 +195,7 @@ TEST_CASE("bench fidelity --reference reads the replicates it wrote instead of r
   three["replicate_seeds"] = {1, 2, 5};
   const fs::path three_file = rj / "three.json";
   std::ofstream(three_file) << three.dump();
-  const Run more = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
-                                "--reference", three_file.string(), "--rejudge",
-                                (b.dir / "fidelity.json").string(), "--out", rj.string()});
+  const Run more = rejudge(three_file, first_rows, rj);
   INFO(more.err);
   REQUIRE(more.exit_code == 0);
   const json judged3 = json::parse(slurp(rj / "fidelity.json"));
@@ -201,33 +203,29 @@ TEST_CASE("bench fidelity --reference reads the replicates it wrote instead of r
   CHECK(judged3["reference"]["seeds"]["replicates"] == json({1, 2, 5}));
   CHECK(judged3["reference"]["seeds"]["knob_runs"][0] == 3);
 
-  // Knob rows whose seeds a replicate now has are refused, and so are rows of another scene.
+  // Refused, each with one line naming the key: knob rows whose seeds a replicate now has, rows
+  // of another scale, a row of a fidelity this bench has no setting for.
   three["replicate_seeds"] = {1, 2, 3};
   std::ofstream(three_file) << three.dump();
-  const Run clash = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
-                                 "--reference", three_file.string(), "--rejudge",
-                                 (b.dir / "fidelity.json").string(), "--out", (rj / "x").string()});
-  CHECK(clash.exit_code == 2);
-  CHECK(clash.out.empty());
-  CHECK(clash.err.find("reference.seeds.knob_runs") != std::string::npos);
   json other = first;
   other["reference"]["scale"] = 2.0;
-  other["rows"][1]["fidelity"]["rayleigh_fraction"] = 0.123;
-  const fs::path other_file = rj / "other.json";
-  std::ofstream(other_file) << other.dump();
-  const Run scene = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
-                                 "--reference", stored.string(), "--rejudge", other_file.string(),
-                                 "--out", (rj / "x").string()});
-  CHECK(scene.exit_code == 2);
-  CHECK(scene.err.find("reference.scale") != std::string::npos);
+  const fs::path other_scale = rj / "other_scale.json";
+  std::ofstream(other_scale) << other.dump();
   other["reference"]["scale"] = 1.5;
-  std::ofstream(other_file) << other.dump();
-  const Run row = run_scaleup({"bench", "fidelity", quick_lab, "--quick", "--scale", "1.5",
-                               "--reference", stored.string(), "--rejudge", other_file.string(),
-                               "--out", (rj / "x").string()});
-  CHECK(row.exit_code == 2);
-  CHECK(row.err.find("rows[1].fidelity") != std::string::npos);
-  CHECK(std::count(row.err.begin(), row.err.end(), '\n') == 1);
+  other["rows"][1]["fidelity"]["rayleigh_fraction"] = 0.123;
+  const fs::path other_row = rj / "other_row.json";
+  std::ofstream(other_row) << other.dump();
+  for (const auto& [reference, rows, named] :
+       {std::tuple{three_file, first_rows, "reference.seeds.knob_runs"},
+        std::tuple{stored, other_scale, "reference.scale"},
+        std::tuple{stored, other_row, "rows[1].fidelity"}}) {
+    const Run r = rejudge(reference, rows, rj / "x");
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.find(named) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
   CHECK_FALSE(fs::exists(rj / "x" / "fidelity.json"));
 }
 
