@@ -155,9 +155,9 @@ struct BenchSetup {
   dem::ModelSettings settings;
   DrumSetting lab, plant;
   std::vector<KnobSetting> knobs;  // knobs[0] is the reference
-  StoredReference stored;          // its runs empty where the replicates are still to run
+  StoredReference stored;  // its runs empty where the replicates are still to run
   std::vector<long> knob_seeds;
-  std::size_t most_seeds = 1;      // the most runs any knob setting takes
+  std::size_t most_seeds = 1;  // the most runs any knob setting takes
   std::vector<StoredKnobRow> rejudged;
 };
 
@@ -184,7 +184,8 @@ BenchSetup set_up_bench(BenchOptions& o) {
 
   const KnobScene knob_scene{b.lab.material.particle_diameter_m, b.lab.diameter_m};
   b.knobs = knob_settings(direct_reference(b.settle_s), knob_scene, o.quick);
-  if (o.knobs != std::vector<std::string>{"all"}) b.knobs = select_knobs(std::move(b.knobs), o.knobs);
+  if (o.knobs != std::vector<std::string>{"all"})
+    b.knobs = select_knobs(std::move(b.knobs), o.knobs);
   b.identity = reference_identity(b.input, o.scale, to_json(b.knobs[0].fidelity),
                                   to_json(b.settings), o.seed);
   if (!o.reference_file.empty()) {
@@ -197,7 +198,8 @@ BenchSetup set_up_bench(BenchOptions& o) {
   const std::array<double, 2> revolutions_per_s{b.lab.speed_rad_per_s / (2 * std::numbers::pi),
                                                 b.plant.speed_rad_per_s / (2 * std::numbers::pi)};
   for (const std::string& file : o.rejudge)
-    for (StoredKnobRow& r : read_stored_knob_rows(file, b.identity, b.knobs, b.knob_seeds, revolutions_per_s))
+    for (StoredKnobRow& r :
+         read_stored_knob_rows(file, b.identity, b.knobs, b.knob_seeds, revolutions_per_s))
       b.rejudged.push_back(std::move(r));
   if (!o.rejudge.empty()) {
     b.knobs.resize(1);
@@ -221,9 +223,11 @@ std::vector<Planned> plan_bench(const BenchOptions& o, const BenchSetup& b) {
   for (std::size_t i = 0; i < b.knobs.size(); ++i)
     for (int s = 0; s < 2; ++s) {
       if (i == 0 && o.reference_file.empty()) {
-        for (int k = 0; k < o.replicates; ++k) planned.push_back({i, s, k, scene(i, s, b.stored.seeds[k])});
+        for (int k = 0; k < o.replicates; ++k)
+          planned.push_back({i, s, k, scene(i, s, b.stored.seeds[k])});
       } else if (i > 0 && o.rejudge.empty()) {
-        for (int k = 0; k < b.knobs[i].seeds; ++k) planned.push_back({i, s, k, scene(i, s, b.knob_seeds[k])});
+        for (int k = 0; k < b.knobs[i].seeds; ++k)
+          planned.push_back({i, s, k, scene(i, s, b.knob_seeds[k])});
       }
     }
   return planned;
@@ -276,7 +280,8 @@ void run_bench(BenchOptions o) {
   BenchInput in;
   in.settings = knobs;
   in.reference = setup.stored.runs;
-  std::vector<std::array<std::vector<ScaleRun>, 2>> knob_runs(o.rejudge.empty() ? knobs.size() - 1 : 0);
+  std::vector<std::array<std::vector<ScaleRun>, 2>> knob_runs(o.rejudge.empty() ? knobs.size() - 1
+                                                                                : 0);
   for (std::size_t n = 0; n < order.size(); ++n) {
     const Planned& p = planned[order[n]];
     const ScaleRun r = scale_run(done[n], p);
@@ -294,26 +299,34 @@ void run_bench(BenchOptions o) {
                             static_cast<std::uint64_t>(setup.stored.seeds[0]))
             .description;
   const auto& knob_seeds = setup.knob_seeds;
-  bench["reference"] = {{"input_file", o.input_file}, {"input", setup.input}, {"scale", o.scale},
-                        {"fidelity", to_json(knobs[0].fidelity)}, {"scenes", scenes},
-                        {"dem", to_json(setup.settings)},
-                        {"seeds", {{"replicates", setup.stored.seeds},
-                                   {"knob_runs", std::vector<long>(knob_seeds.begin(),
-                                                                   knob_seeds.begin() + setup.most_seeds)},
-                                   {"knob_runs_rule", "run k of a knob setting has knob_runs[k]: "
-                                                      "the lowest seeds from --seed on that no "
-                                                      "replicate has"}}},
-                        {"stored_file", o.reference_file.empty() ? json() : json(o.reference_file)},
-                        {"rejudged_files", o.rejudge}};
+  bench["reference"] = {
+      {"input_file", o.input_file},
+      {"input", setup.input},
+      {"scale", o.scale},
+      {"fidelity", to_json(knobs[0].fidelity)},
+      {"scenes", scenes},
+      {"dem", to_json(setup.settings)},
+      {"seeds",
+       {{"replicates", setup.stored.seeds},
+        {"knob_runs", std::vector<long>(knob_seeds.begin(), knob_seeds.begin() + setup.most_seeds)},
+        {"knob_runs_rule",
+         "run k of a knob setting has knob_runs[k]: the lowest seeds from --seed on that no "
+         "replicate has"}}},
+      {"stored_file", o.reference_file.empty() ? json() : json(o.reference_file)},
+      {"rejudged_files", o.rejudge}};
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.reference_file.empty()) {
-    const json made_by = {{"command", command_text(o, setup.settle_s)}, {"scaleup_version", SCALEUP_VERSION},
-                          {"finished_utc", utc_now_text()}, {"bench_wall_time_s", wall},
-                          {"runs_at_a_time", plan.workers}, {"cores", cores}};
-    write_file_atomically(o.out_dir + "/reference.json",
-                          stored_reference_json({in.reference, setup.stored.seeds}, setup.identity, made_by)
-                                  .dump(1) + "\n");
+    const json made_by = {{"command", command_text(o, setup.settle_s)},
+                          {"scaleup_version", SCALEUP_VERSION},
+                          {"finished_utc", utc_now_text()},
+                          {"bench_wall_time_s", wall},
+                          {"runs_at_a_time", plan.workers},
+                          {"cores", cores}};
+    write_file_atomically(
+        o.out_dir + "/reference.json",
+        stored_reference_json({in.reference, setup.stored.seeds}, setup.identity, made_by).dump(1) +
+            "\n");
   }
   bench["timings"] = {{"total_wall_time_s", wall}, {"runs", jobs.size()},
                       {"workers", plan.workers}, {"cores", cores},

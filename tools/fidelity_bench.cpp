@@ -233,14 +233,15 @@ json analyse_bench(const BenchInput& in) {
   std::array<rsd::Curve, 2> ref_mean;
   std::array<std::optional<double>, 2> ref_cross;
   json floor = {{"replicates", replicates},
-                {"rule", "max_abs_drsd and d_revolutions_to_rsd_0.1: the largest max |dRSD| (and "
-                         "|d revolutions to RSD 0.1|) of one reference replicate from the mean of "
-                         "the others, what an independent run differs by. Knob runs use seeds no "
-                         "replicate uses. A row of k runs is judged by this floor times "
-                         "sqrt((1/k + 1/n) / (1 + 1/(n - 1))) for n replicates (its own noise and "
-                         "the reference mean's, each run independent and of equal variance); "
-                         "reference_mean_*: the same for the reference's mean alone, "
-                         "sqrt((n - 1)) / n, how far it may lie from the mean of endless runs."}};
+                {"rule",
+                 "max_abs_drsd and d_revolutions_to_rsd_0.1: the largest max |dRSD| (and "
+                 "|d revolutions to RSD 0.1|) of one reference replicate from the mean of "
+                 "the others, what an independent run differs by. Knob runs use seeds no "
+                 "replicate uses. A row of k runs is judged by this floor times "
+                 "sqrt((1/k + 1/n) / (1 + 1/(n - 1))) for n replicates (its own noise and "
+                 "the reference mean's, each run independent and of equal variance); "
+                 "reference_mean_*: the same for the reference's mean alone, "
+                 "sqrt((n - 1)) / n, how far it may lie from the mean of endless runs."}};
   std::array<double, 2> start{0, 0};
   for (int s = 0; s < 2; ++s) {
     double spray_end = 0;
@@ -305,7 +306,8 @@ json analyse_bench(const BenchInput& in) {
       const bool rev_measured = rev_floor.is_number();
       const double rev_noise = rev_measured ? scale * rev_floor.get<double>() : 0.0;
       row["noise_floor"]["max_abs_drsd"][name] = drsd_floor;
-      row["noise_floor"]["d_revolutions_to_rsd_0.1"][name] = rev_measured ? json(rev_noise) : json();
+      row["noise_floor"]["d_revolutions_to_rsd_0.1"][name] =
+          rev_measured ? json(rev_noise) : json();
       // Issue 6: at most 0.02 in RSD, or within the replicate noise where that is larger; in
       // revolutions to RSD 0.1, verify's 10 % of the reference's, or the noise where larger.
       const double tolerance = std::max(stated.rsd_tolerance, drsd_floor);
@@ -364,17 +366,19 @@ json analyse_bench(const BenchInput& in) {
   });
   const json& chosen = rows[*pick];  // the reference is always within its own floor
   json recommended = {
-      {"row", *pick}, {"knob", chosen["knob"]}, {"setting", chosen["setting"]},
+      {"row", *pick},
+      {"knob", chosen["knob"]},
+      {"setting", chosen["setting"]},
       {"verify_options", chosen["option"].get<std::string>().empty()
                              ? json("")
                              : json(chosen["option"].get<std::string>() + " " +
                                     chosen["setting"].get<std::string>())},
       {"speed_up", chosen["speed_up"]},
-      {"rule", "the fastest point of the Pareto front whose errors at both scales are within "
-               "max(" + number(stated.rsd_tolerance) + ", its noise floor) in RSD and max(" +
-               number(100 * stated.revolutions_tolerance) + " % of the reference's, its noise "
-               "floor) in revolutions to RSD 0.1 (verify's stated tolerances, "
-               "rsd::VerdictOptions)"}};
+      {"rule", "the fastest point of the Pareto front whose errors at both scales are within max(" +
+                   number(stated.rsd_tolerance) + ", its noise floor) in RSD and max(" +
+                   number(100 * stated.revolutions_tolerance) +
+                   " % of the reference's, its noise floor) in revolutions to RSD 0.1 (verify's "
+                   "stated tolerances, rsd::VerdictOptions)"}};
   return {{"noise_floor", floor}, {"rows", rows}, {"pareto_front", front},
           {"recommended", recommended}};
 }
@@ -408,13 +412,14 @@ std::string bench_table(const json& b) {
       rev = number(std::round(worst * 10) / 10);
       if (dr["lab"].is_null() != dr["plant"].is_null()) rev += "*";
     }
-    std::snprintf(line, sizeof line, "%-20s %-*s %5d %9.1f %8.2f %7.2f %10.4f %10.4f %12s %7s %5s\n",
-                  r["knob"].get<std::string>().c_str(), width, r["setting"].get<std::string>().c_str(),
-                  r.value("seeds", 1), r["wall_time_s"].get<double>(), r["speed_up"].get<double>(),
-                  r["work_speed_up"].get<double>(),
-                  r["max_abs_drsd"]["lab"].get<double>(), r["max_abs_drsd"]["plant"].get<double>(),
-                  rev.c_str(), r["within_noise_floor"].get<bool>() ? "within" : "above",
-                  r["pareto_front"].get<bool>() ? "*" : "");
+    std::snprintf(
+        line, sizeof line, "%-20s %-*s %5d %9.1f %8.2f %7.2f %10.4f %10.4f %12s %7s %5s\n",
+        r["knob"].get<std::string>().c_str(), width, r["setting"].get<std::string>().c_str(),
+        r.value("seeds", 1), r["wall_time_s"].get<double>(), r["speed_up"].get<double>(),
+        r["work_speed_up"].get<double>(), r["max_abs_drsd"]["lab"].get<double>(),
+        r["max_abs_drsd"]["plant"].get<double>(), rev.c_str(),
+        r["within_noise_floor"].get<bool>() ? "within" : "above",
+        r["pareto_front"].get<bool>() ? "*" : "");
     out += line;
   }
   const json& f = b["noise_floor"];
@@ -435,7 +440,8 @@ std::string bench_table(const json& b) {
                 "least verify's %g in RSD and %g %% in revolutions\n",
                 f["reference_mean_max_abs_drsd"]["lab"].get<double>(),
                 f["reference_mean_max_abs_drsd"]["plant"].get<double>(),
-                rsd::VerdictOptions{}.rsd_tolerance, 100 * rsd::VerdictOptions{}.revolutions_tolerance);
+                rsd::VerdictOptions{}.rsd_tolerance,
+                100 * rsd::VerdictOptions{}.revolutions_tolerance);
   out += line;
   out += "(d rev: the larger of lab and plant; * where only one scale's curve and the "
          "reference's both reach 0.1)\n";

@@ -81,7 +81,8 @@ ScaleRun read_row_run(const InputObject& row, const char* scale, double revoluti
   } else {
     for (double rev : r.curve.revolutions) r.curve.time_s.push_back(rev / revolutions_per_s);
   }
-  if (r.curve.revolutions.size() != r.curve.rsd.size() || r.curve.time_s.size() != r.curve.rsd.size())
+  if (r.curve.revolutions.size() != r.curve.rsd.size() ||
+      r.curve.time_s.size() != r.curve.rsd.size())
     curve.fail("rsd", "revolutions, time_s and rsd must have one value per sample each");
   try {
     rsd::check_curve(r.curve, 2, curve.path_of("rsd"));
@@ -100,8 +101,10 @@ ScaleRun read_row_run(const InputObject& row, const char* scale, double revoluti
     r.particle_steps = steps(row.object("particle_steps_by_scale"), scale);
   } else {
     const InputObject walls = row.object("wall_time_s_by_scale");
-    const double total_wall = walls.number("lab", Bound::non_negative) + walls.number("plant", Bound::non_negative);
-    r.particle_steps = steps(row, "particle_steps") * (total_wall > 0 ? r.wall_s / total_wall : 0.5);
+    const double total_wall =
+        walls.number("lab", Bound::non_negative) + walls.number("plant", Bound::non_negative);
+    r.particle_steps =
+        steps(row, "particle_steps") * (total_wall > 0 ? r.wall_s / total_wall : 0.5);
   }
   return r;
 }
@@ -113,7 +116,8 @@ std::vector<long> stored_knob_seeds(const InputObject& seeds, std::size_t count)
   std::vector<long> out;
   for (std::size_t j = 0; j < count; ++j) {
     const json& x = k.is_array() ? (j < k.size() ? k[j] : json()) : k;
-    if (!x.is_number_integer()) seeds.fail("knob_runs", "must be a seed or a list of seeds, one per knob run");
+    if (!x.is_number_integer())
+      seeds.fail("knob_runs", "must be a seed or a list of seeds, one per knob run");
     out.push_back(x.get<long>() + (k.is_array() ? 0L : static_cast<long>(j)));
   }
   return out;
@@ -127,11 +131,15 @@ json reference_identity(const json& lab_input, double scale, const json& fidelit
           {"first_seed", first_seed}};
 }
 
-json stored_reference_json(const StoredReference& reference, const json& identity, const json& made_by) {
+json stored_reference_json(const StoredReference& reference, const json& identity,
+                           const json& made_by) {
   // Every file in data/ says where its numbers come from.
-  json j = {{"source", "the direct coupled runs of scaleup bench fidelity's reference, made by "
-                       "the command in made_by; not a lab case"},
-            {"identity", identity}, {"made_by", made_by}, {"replicate_seeds", reference.seeds}};
+  json j = {{"source",
+             "the direct coupled runs of scaleup bench fidelity's reference, made by "
+             "the command in made_by; not a lab case"},
+            {"identity", identity},
+            {"made_by", made_by},
+            {"replicate_seeds", reference.seeds}};
   for (int s = 0; s < 2; ++s) {
     json list = json::array();
     for (const ScaleRun& r : reference.runs[s]) list.push_back(run_json(r));
@@ -182,7 +190,8 @@ StoredReference read_stored_reference(const std::string& path, const json& ident
         top.fail("replicate_seeds", "must hold seeds from 0 to " + std::to_string(max_seed) +
                                         ", found " + show_value(x));
       if (std::find(out.seeds.begin(), out.seeds.end(), x.get<long>()) != out.seeds.end())
-        top.fail("replicate_seeds", "repeats seed " + show_value(x) + ": a replicate must be a run of its own");
+        top.fail("replicate_seeds",
+                 "repeats seed " + show_value(x) + ": a replicate must be a run of its own");
       out.seeds.push_back(x.get<long>());
     }
   }
@@ -223,12 +232,15 @@ std::vector<StoredKnobRow> read_stored_knob_rows(const std::string& path, const 
     StoredKnobRow r{*same, {}};
     r.setting.setting = row.optional_text("setting").value_or(same->setting);
     // Rows from before the key ran one seed each.
-    r.setting.seeds = static_cast<int>(row.optional_integer("seeds", 1, max_replicates).value_or(1));
-    const std::vector<long> used = stored_knob_seeds(seeds, static_cast<std::size_t>(r.setting.seeds));
+    r.setting.seeds =
+        static_cast<int>(row.optional_integer("seeds", 1, max_replicates).value_or(1));
+    const std::vector<long> used =
+        stored_knob_seeds(seeds, static_cast<std::size_t>(r.setting.seeds));
     for (std::size_t k = 0; k < used.size(); ++k)
       if (k >= knob_seeds.size() || used[k] != knob_seeds[k])
-        seeds.fail("knob_runs", "gave knob run " + std::to_string(k) + " seed " + std::to_string(used[k]) +
-                                    ", not this reference's knob seed: it may share a replicate's filling");
+        seeds.fail("knob_runs",
+                   "gave knob run " + std::to_string(k) + " seed " + std::to_string(used[k]) +
+                       ", not this reference's knob seed: it may share a replicate's filling");
     for (int s = 0; s < 2; ++s) {
       if (row.has("stopped_by_guard")) {
         const json& why = row.object("stopped_by_guard").raw(scale_names[s]);

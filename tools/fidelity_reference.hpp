@@ -34,8 +34,8 @@ nlohmann::json reference_identity(const nlohmann::json& lab_input, double scale,
 // The file `bench fidelity` writes as DIR/reference.json: {"source", "identity", "made_by",
 // "replicate_seeds", "runs": {"lab": [...], "plant": [...]}}, each run its curve, spray end, wall
 // time and work.
-nlohmann::json stored_reference_json(const StoredReference& reference, const nlohmann::json& identity,
-                                     const nlohmann::json& made_by);
+nlohmann::json stored_reference_json(const StoredReference& reference,
+                                     const nlohmann::json& identity, const nlohmann::json& made_by);
 
 // Reads such a file. InputError naming the file and the key for anything it cannot use: another
 // identity than `identity` (naming the first key that differs), fewer than two replicates at a
@@ -48,9 +48,10 @@ StoredReference read_stored_reference(const std::string& path, const nlohmann::j
 // without rerunning them (`--rejudge`): for each row that is not the reference, its setting (the
 // one of `settings` with the same knob and fidelity, with the row's label and number of seeds)
 // and its runs at each scale as the analysis takes them (the mean curve of its seeds from the
-// window on, the wall time and work per run). The file's lab case, scale, reference fidelity and model
-// settings must be `identity`'s, and the seeds its knob runs used `knob_seeds`: a knob run that
-// shared a replicate's seed would not be independent of it. InputError naming the file and key.
+// window on, the wall time and work per run). The file's lab case, scale, reference fidelity and
+// model settings must be `identity`'s, and the seeds its knob runs used `knob_seeds`: a knob run
+// that shared a replicate's seed would not be independent of it. InputError naming the file and
+// key.
 struct StoredKnobRow {
   KnobSetting setting;
   std::array<ScaleRun, 2> runs;
