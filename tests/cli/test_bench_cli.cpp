@@ -131,17 +131,10 @@ void check_plot(const QuickBench& b) {
   CHECK(svg::lower(text).find("nan") == std::string::npos);
 }
 
-TEST_CASE("bench fidelity --quick writes the table, fidelity.json and a scatter plot", "[bench]") {
-  const QuickBench& b = quick_bench();
-  SECTION("the table and fidelity.json") { check_table(b); }
-  SECTION("the plot: a scatter with the floor and the front") { check_plot(b); }
-}
-
 // The quick bench again on its own stored reference: the same floor without rerunning the
-// replicates, and a knob run bit-identical to the first bench's (the same seed and scene).
-TEST_CASE("bench fidelity --reference reads the replicates it wrote instead of running them",
-          "[bench]") {
-  const QuickBench& b = quick_bench();
+// replicates, and a knob run bit-identical to the first bench's (the same seed and scene); then
+// its knob rows judged again.
+void check_stored_reference(const QuickBench& b) {
   const fs::path stored = b.dir / "reference.json";
   REQUIRE(fs::exists(stored));
   const json ref = json::parse(slurp(stored));
@@ -229,8 +222,7 @@ TEST_CASE("bench fidelity --reference reads the replicates it wrote instead of r
   CHECK_FALSE(fs::exists(rj / "x" / "fidelity.json"));
 }
 
-TEST_CASE("bench fidelity refuses a stored reference it cannot use, naming the key", "[bench]") {
-  const QuickBench& b = quick_bench();
+void check_bad_stored_reference(const QuickBench& b) {
   const json good = json::parse(slurp(b.dir / "reference.json"));
   const fs::path d = fresh("bench_cli", "bad_stored");
   fs::create_directories(d);
@@ -279,6 +271,20 @@ TEST_CASE("bench fidelity refuses a stored reference it cannot use, naming the k
     CHECK(r.err.find(c.named) != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK_FALSE(fs::exists(d / "out" / "fidelity.json"));
+  }
+}
+
+// One TEST_CASE, so that the sections share one quick bench (one process).
+TEST_CASE("bench fidelity --quick: the table, fidelity.json, the plot, a stored reference",
+          "[bench]") {
+  const QuickBench& b = quick_bench();
+  SECTION("the table and fidelity.json") { check_table(b); }
+  SECTION("the plot: a scatter with the floor and the front") { check_plot(b); }
+  SECTION("--reference reads the replicates it wrote instead of running them") {
+    check_stored_reference(b);
+  }
+  SECTION("a stored reference it cannot use is refused, naming the key") {
+    check_bad_stored_reference(b);
   }
 }
 
