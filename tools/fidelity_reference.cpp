@@ -40,29 +40,37 @@ std::vector<double> finite_numbers(const InputObject& o, const char* key) {
   return out;
 }
 
+// A curve read from `o`: one value per sample each, finite, increasing, at least two samples.
+void check_read_curve(const InputObject& o, const rsd::Curve& c) {
+  if (c.time_s.size() != c.rsd.size() || c.revolutions.size() != c.rsd.size())
+    o.fail("rsd", "revolutions, time_s and rsd must have one value per sample each");
+  try {
+    rsd::check_curve(c, 2, o.path_of("rsd"));
+  } catch (const rsd::DataError& e) {
+    throw InputError(e.what());
+  }
+}
+
+// Work is counted in particle-steps, far beyond a dimensionless number's 1e9.
+double read_particle_steps(const InputObject& o, const char* key) {
+  const json& steps = o.raw(key);
+  if (!steps.is_number() || !(steps.get<double>() >= 0 && steps.get<double>() <= 1e18))
+    o.fail(key, "must be a number of particle-steps from 0 to 1e18");
+  return steps.get<double>();
+}
+
 ScaleRun read_run(const InputObject& o) {
   ScaleRun r;
   r.curve.revolutions = finite_numbers(o, "revolutions");
   r.curve.time_s = finite_numbers(o, "time_s");
   r.curve.rsd = finite_numbers(o, "rsd");
-  if (r.curve.time_s.size() != r.curve.rsd.size() ||
-      r.curve.revolutions.size() != r.curve.rsd.size())
-    o.fail("rsd", "revolutions, time_s and rsd must have one value per sample each");
-  try {
-    rsd::check_curve(r.curve, 2, o.path_of("rsd"));
-  } catch (const rsd::DataError& e) {
-    throw InputError(e.what());
-  }
+  check_read_curve(o, r.curve);
   if (o.raw("spray_end_revolutions").is_null())
     r.spray_end_revolutions.reset();
   else
     r.spray_end_revolutions = o.number("spray_end_revolutions", Bound::non_negative);
   r.wall_s = o.number("wall_time_s", Bound::non_negative);
-  // Work is counted in particle-steps, far beyond a dimensionless number's 1e9.
-  const json& steps = o.raw("particle_steps");
-  if (!steps.is_number() || !(steps.get<double>() >= 0 && steps.get<double>() <= 1e18))
-    o.fail("particle_steps", "must be a number of particle-steps from 0 to 1e18");
-  r.particle_steps = steps.get<double>();
+  r.particle_steps = read_particle_steps(o, "particle_steps");
   r.particles = o.integer("particles", 2, 1L << 40);
   o.reject_unknown();
   return r;
@@ -81,30 +89,17 @@ ScaleRun read_row_run(const InputObject& row, const char* scale, double revoluti
   } else {
     for (double rev : r.curve.revolutions) r.curve.time_s.push_back(rev / revolutions_per_s);
   }
-  if (r.curve.revolutions.size() != r.curve.rsd.size() ||
-      r.curve.time_s.size() != r.curve.rsd.size())
-    curve.fail("rsd", "revolutions, time_s and rsd must have one value per sample each");
-  try {
-    rsd::check_curve(r.curve, 2, curve.path_of("rsd"));
-  } catch (const rsd::DataError& e) {
-    throw InputError(e.what());
-  }
+  check_read_curve(curve, r.curve);
   r.wall_s = row.object("wall_time_s_by_scale").number(scale, Bound::non_negative);
   r.particles = row.object("particles").integer(scale, 2, 1L << 40);
-  const auto steps = [&](const InputObject& o, const char* key) {
-    const json& x = o.raw(key);
-    if (!x.is_number() || !(x.get<double>() >= 0 && x.get<double>() <= 1e18))
-      o.fail(key, "must be a number of particle-steps from 0 to 1e18");
-    return x.get<double>();
-  };
   if (row.has("particle_steps_by_scale")) {
-    r.particle_steps = steps(row.object("particle_steps_by_scale"), scale);
+    r.particle_steps = read_particle_steps(row.object("particle_steps_by_scale"), scale);
   } else {
     const InputObject walls = row.object("wall_time_s_by_scale");
     const double total_wall =
         walls.number("lab", Bound::non_negative) + walls.number("plant", Bound::non_negative);
     r.particle_steps =
-        steps(row, "particle_steps") * (total_wall > 0 ? r.wall_s / total_wall : 0.5);
+        read_particle_steps(row, "particle_steps") * (total_wall > 0 ? r.wall_s / total_wall : 0.5);
   }
   return r;
 }
