@@ -334,3 +334,31 @@ TEST_CASE("the vectorised pair pass equals the scalar contact law on random cont
     compare<true, Roll::epsd2, false, false>(c, random_contacts(0.3, false, 9, true));
   }
 }
+
+// staged_gather.hpp's copy, the force loop's and the distance test's only way to the particles:
+// on a CPU with AVX-512 eight vectors at a time by three-double loads and a transpose, the rest
+// one by one. Every count from 0 to 41 (whole groups of eight and every remainder), indices
+// repeated as rows repeat, and the array's last vector among them, which the masked load must end
+// at (AddressSanitizer's builds would see a read past it).
+TEST_CASE("the staged gather copies each indexed vector exactly", "[dem][pair_kernel]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  const int n = 37;
+  std::vector<double> a(3 * n);
+  for (double& x : a) x = value(rng);
+  for (int count = 0; count <= 41; ++count) {
+    std::vector<int> at(count);
+    for (int q = 0; q < count; ++q) at[q] = q % 5 == 0 ? n - 1 : static_cast<int>(rng() % n);
+    std::vector<double> x(count + 1, 9.0), y(count + 1, 9.0), z(count + 1, 9.0);
+    gather_three(a.data(), at.data(), count, x.data(), y.data(), z.data());
+    INFO("count " << count);
+    for (int q = 0; q < count; ++q) {
+      CHECK(x[q] == a[3 * at[q]]);
+      CHECK(y[q] == a[3 * at[q] + 1]);
+      CHECK(z[q] == a[3 * at[q] + 2]);
+    }
+    CHECK(x[count] == 9.0);  // nothing written past the count
+    CHECK(y[count] == 9.0);
+    CHECK(z[count] == 9.0);
+  }
+}

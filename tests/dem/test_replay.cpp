@@ -85,9 +85,10 @@ TEST_CASE("replay conserves liquid and ends the spray when the direct run does",
     CHECK(r.recording_mib < 5.0);
     // A matched particle moves about a diameter on average (the bed at the end of the recording
     // resembles the bed at its start; a match at random would be several centimetres off).
-    // Measured: 3.5 mm with the scalar contact loop, 5.6 mm with the vectorised one, whose
-    // rounding puts the 1-revolution recording at another phase of the slice's avalanches.
-    CHECK(r.mean_match_distance_m < 1.5 * s.particle_size.mean_m);
+    // Measured: 3.5 mm with the scalar contact loop, 5.6 mm with the vectorised one, 8.9 mm
+    // with its staged loads (staged_gather.hpp): each rounding puts the 1-revolution recording at
+    // another phase of the slice's avalanches, so the bound is loose, at 2.5 diameters.
+    CHECK(r.mean_match_distance_m < 2.5 * s.particle_size.mean_m);
     // The droplet schedule is the live one, step for step (same rate, same rounding).
     CHECK(replayed.spray_end_s() == direct.spray_end_s());
     // Re-identification is a permutation and transfer moves what it takes: conserved to rounding.

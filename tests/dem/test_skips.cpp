@@ -60,15 +60,15 @@ TEST_CASE("skipping end walls in a periodic slice changes no bit", "[dem][skip]"
   same_bits(small_slice(), [](SkipUnused& k) { k.end_walls = false; });
 }
 
-TEST_CASE("skipping the rolling term at mu_r = 0 changes no bit, either model", "[dem][skip]") {
+TEST_CASE("skipping the rolling term at mu_r = 0 changes no bit, any model", "[dem][skip]") {
   Scene s = small_slice();
   s.particle.rolling_friction = s.wall.rolling_friction = 0.0;
-  // Not epsd2: compiled in at mu_r = 0 its torque is zero (test_rolling_epsd2.cpp), but 161 of
-  // these 2700 values differ from the pass without it, by up to 1.8e-14 after 600 steps: GCC fuses
-  // multiply-adds differently in that instantiation (with -ffp-contract=off the two agree bit for
-  // bit; README, "The DEM kernel"). A scene at mu_r = 0 runs without it: the skip is on by default.
-  for (RollingModel model : {RollingModel::epsd_type_a, RollingModel::cdt}) {
-    INFO("model " << (model == RollingModel::cdt ? "cdt" : "type A"));
+  // Each model's force loop reads whole vectors only and stores nothing through the pair's index
+  // (pair_kernel.hpp): with a scatter or a gather there, GCC vectorised the loop twice and fused
+  // multiply-adds differently in one of the copies, and type A and epsd2 compiled in at zero then
+  // moved a run's rounding.
+  for (RollingModel model : {RollingModel::epsd_type_a, RollingModel::cdt, RollingModel::epsd2}) {
+    INFO("model " << (model == RollingModel::cdt ? "cdt" : model == RollingModel::epsd2 ? "epsd2" : "type A"));
     s.rolling_model = model;
     same_bits(s, [](SkipUnused& k) { k.rolling = false; });
   }

@@ -12,6 +12,7 @@
 
 #include "contact_law.hpp"
 #include "neighbours.hpp"
+#include "staged_gather.hpp"
 #include "v3.hpp"
 
 #include <algorithm>
@@ -39,9 +40,15 @@ struct ContactList {
   std::vector<int> pair, pair_i, pair_j;
   std::vector<double> sep_x, sep_y, sep_z;
   std::vector<Vec3> own_force, own_torque, their_force, their_torque, new_shear, new_rolling_spring;
-  std::vector<double> own_rolling;
+  std::vector<double> own_rolling, their_rolling;
   std::vector<Vec3> row_force, row_torque;
   std::vector<double> row_rolling;
+  // Particle data copied out of the particle arrays through an index list (staged_gather.hpp),
+  // each component contiguous, staged_fields blocks of three: first the listed pairs' positions
+  // (i's, j's) for the distance test, then, over them, the contacts' velocities, spins and
+  // end-of-step velocities (i's, j's), tangential springs and EPSD2's rolling springs.
+  static constexpr int staged_fields = 8;
+  std::vector<double> staged;
   // new_rolling_spring only for a pass that keeps EPSD2's springs (the others leave it empty).
   void grow(int pairs, int rows, bool rolling_spring) {
     if (touch.size() < static_cast<std::size_t>(pairs)) {
@@ -56,6 +63,8 @@ struct ContactList {
       their_torque.resize(pairs);
       new_shear.resize(pairs);
       own_rolling.resize(pairs);
+      their_rolling.resize(pairs);
+      staged.resize(3 * staged_fields * static_cast<std::size_t>(pairs));
     }
     if (rolling_spring && new_rolling_spring.size() < static_cast<std::size_t>(pairs))
       new_rolling_spring.resize(pairs);
@@ -119,10 +128,23 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   };
   double *dx = contacts.dx.data(), *dy = contacts.dy.data(), *dz = contacts.dz.data();
   double *sep_x = contacts.sep_x.data(), *sep_y = contacts.sep_y.data(), *sep_z = contacts.sep_z.data();
+  // Particle data read through an index list once, into whole vectors (staged_gather.hpp): the
+  // listed pairs' positions for the distance test, then the contacts' data for the force loop.
+  struct Staged {
+    const double *x, *y, *z;
+    V3 operator[](int q) const { return {x[q], y[q], z[q]}; }
+  };
+  const int room = k_hi - k_lo;
+  const auto stage = [&](int field, const double* from, const int* at, int how_many) {
+    double* to = contacts.staged.data() + 3 * static_cast<std::size_t>(field) * room;
+    gather_three(from, at, how_many, to, to + room, to + 2 * room);
+    return Staged{to, to + room, to + 2 * room};
+  };
+  const Staged x_i = stage(0, x, row + k_lo, k_hi - k_lo), x_j = stage(1, x, partner + k_lo, k_hi - k_lo);
 #pragma omp simd
   for (int k = k_lo; k < k_hi; ++k) {
     const int i = row[k], j = partner[k];
-    V3 d = load(x, i) - load(x, j);
+    V3 d = x_i[k - k_lo] - x_j[k - k_lo];
     if constexpr (Periodic) d.z -= image[k] * length;
     // Where the law acts, which it declares (contact_law.hpp); the sum is exact while that is 0.
     const double reach = radius_of(i) + radius_of(j) + reach_beyond_contact_m;
@@ -166,6 +188,11 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     // bit 0: in contact; bit 1: the contact began in this pass.
     touching[k] = static_cast<std::uint8_t>(now | ((now & !was) << 1));
   }
+  const Staged v_i = stage(0, v, list_i, count), v_j = stage(1, v, list_j, count);
+  const Staged w_i = stage(2, w, list_i, count), w_j = stage(3, w, list_j, count);
+  const Staged end_i = stage(4, v_end, list_i, count), end_j = stage(5, v_end, list_j, count);
+  const Staged spring = Friction ? stage(6, shear, list, count) : Staged{nullptr, nullptr, nullptr};
+  const Staged roll = RollingSpring ? stage(7, rolling_spring, list, count) : Staged{nullptr, nullptr, nullptr};
   double* own_force = flat(contacts.own_force);
   double* own_torque = flat(contacts.own_torque);
   double* their_force = flat(contacts.their_force);
@@ -173,10 +200,10 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   double* new_shear = flat(contacts.new_shear);
   double* new_rolling_spring = flat(contacts.new_rolling_spring);
   double* own_rolling = contacts.own_rolling.data();
+  double* their_rolling = contacts.their_rolling.data();
 
 #pragma omp simd reduction(max : worst)
   for (int q = 0; q < count; ++q) {
-    const int k = list[q];
     const int i = list_i[q], j = list_j[q];
     const V3 d{sep_x[q], sep_y[q], sep_z[q]};
     const double ri = radius_of(i), rj = radius_of(j);
@@ -188,13 +215,13 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     const double r_red = ri * rj / reach;
     const double m_red = mi * mj / (mi + mj);
     const double a_i = ri - 0.5 * overlap, a_j = rj - 0.5 * overlap;
-    const V3 wi = load(w, i), wj = load(w, j);
-    const V3 v_rel = load(v, i) - load(v, j) - cross(a_i * wi + a_j * wj, nrm);
-    const double v_n_end = dot(load(v_end, i) - load(v_end, j), nrm);
+    const V3 wi = w_i[q], wj = w_j[q];
+    const V3 v_rel = v_i[q] - v_j[q] - cross(a_i * wi + a_j * wj, nrm);
+    const double v_n_end = dot(end_i[q] - end_j[q], nrm);
     V3 s{0.0, 0.0, 0.0};
-    if constexpr (Friction) s = load(shear, k);
+    if constexpr (Friction) s = spring[q];
     V3 m_r{0.0, 0.0, 0.0};
-    if constexpr (RollingSpring) m_r = load(rolling_spring, k);
+    if constexpr (RollingSpring) m_r = roll[q];
     // LIGGGHTS' pair cdt and epsd2: the relative spin and R*.
     const ContactTerms terms = hertz_mindlin<Friction, Rolling>(law, overlap, r_red, m_red, nrm, v_rel, v_n_end, s,
                                                                 dt, wi - wj, r_red, m_r);
@@ -218,7 +245,7 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     }
     if constexpr (Rolling == Roll::type_a) {
       own_rolling[q] = terms.moment * ri;
-      partner_rolling[k] = terms.moment * rj;
+      their_rolling[q] = terms.moment * rj;
     }
     worst = std::max(worst, overlap / std::min(ri, rj));
   }
@@ -238,7 +265,10 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
     if constexpr (RollingSpring) nl.rolling_spring[k] = contacts.new_rolling_spring[q];
     contacts.row_force[r] += contacts.own_force[q];
     if constexpr (PairTorque) contacts.row_torque[r] += contacts.own_torque[q];
-    if constexpr (Rolling == Roll::type_a) contacts.row_rolling[r] += contacts.own_rolling[q];
+    if constexpr (Rolling == Roll::type_a) {
+      nl.partner_rolling[k] = contacts.their_rolling[q];
+      contacts.row_rolling[r] += contacts.own_rolling[q];
+    }
   }
   return {worst, count};
 }
