@@ -192,8 +192,9 @@ struct NormalForce {
 // is taken a per-lane array, and a whole-object copy between two such arrays stops the loop
 // vectorising (as does building a struct of V3 from named vectors, so the geometry comes as
 // parameters). The check: -fopt-info-vec-optimized on forces.cpp reports the force loop's first
-// line in pair_kernel.hpp (`const int k = list[q]`) vectorised once per instantiation, 24 times;
-// its `#pragma omp simd` line is reported vectorised even when the loop's body is not.
+// line in pair_kernel.hpp (`const int i = list_i[q], j = list_j[q]`) vectorised once per
+// instantiation, 32 times; its `#pragma omp simd` line is reported vectorised even when the
+// loop's body is not.
 struct ContactTerms {
   V3 force;           // normal + tangential
   V3 tangential;      // F_t, for the friction torque at each particle's arm
