@@ -177,8 +177,8 @@ void NeighbourList::rebuild(Particles& p) {
           int k = k_end;
           while (k > cell_start[cell] && items[k - 1] > i) --k;
           // Without a branch per candidate: written in any case, kept by the count. Many lie out
-          // of reach; with that branch the rebuild took 11.5 % of a 1-thread run of the Table 3
-          // slice, without it 9.8 % (perf).
+          // of reach; with branches per candidate the rebuild took 11.5 % of a 1-thread run of
+          // the Table 3 slice, without them 9.8 % (perf).
           for (; k < k_end; ++k) {
             const int j = items[k];
             const double reach = ri + radius[j] + margin;

@@ -7,7 +7,8 @@
 // keeping only the touching ones, cost 25 % on Table 2's plant slice, where the Verlet skin of
 // 0.4 d lists many pairs that do not touch (bench_skin). The law is contact_law.hpp's, the wall
 // pass's too: this file only finds the contacts, gives the law each one's geometry and puts what
-// it returns on the two particles.
+// it returns on the two particles. The two vector loops read the particles from contiguous copies
+// (staged_gather.hpp), not through gathers.
 #pragma once
 
 #include "contact_law.hpp"
@@ -110,10 +111,10 @@ PairPassTotals compute_pairs(const ContactConstants& c, const Particles& p, Neig
   double* partner_rolling = nl.partner_rolling.data();
   double worst = 0.0;
 
-  // Which pairs touch, in a vector loop (gathers of both positions), then the list of those that
-  // do, without a branch per pair; a contact that just ended forgets its history and what it
-  // gave its partner (rare, so that branch is predicted). Split so, the distance test runs 8
-  // pairs an instruction where the scalar loop waited on each gather in turn.
+  // Which pairs touch, in a vector loop on the staged positions, then the list of those that do,
+  // without a branch per pair; a contact that just ended forgets its history and what it gave its
+  // partner (rare, so that branch is predicted). Split so, the distance test runs 8 pairs an
+  // instruction where a scalar loop waited on each pair's positions in turn.
   const int k_lo = nl.row_start[lo], k_hi = nl.row_start[hi];
   contacts.grow(k_hi - k_lo, hi - lo, RollingSpring);
   std::uint8_t* touch = contacts.touch.data();  // by k - k_lo

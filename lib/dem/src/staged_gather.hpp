@@ -1,5 +1,5 @@
-// The particle data of a list of contacts, copied into contiguous arrays (one per component)
-// before the force loop reads them. Read in that loop through its indices, each three-vector cost
+// The particle data of a list of pairs, copied into contiguous arrays (one per component) before
+// the pair pass's vector loops read them. Read there through its indices, each three-vector cost
 // three AVX-512 gathers of eight doubles, and a gather costs about as much as eight loads: here
 // eight contacts' vectors are read with one three-double load each and transposed in registers,
 // 2.2x faster than the three gathers (measured alone, data in L1). The loops that follow read
