@@ -2,6 +2,7 @@
 // Scene::skip, turned off, runs the general path with the term present and doing nothing, and the
 // run ends in the same bits. bench/bench_skips.cpp measures what each skip saves.
 #include "scaleup/dem.hpp"
+#include "scaleup/rolling_model_names.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -68,7 +69,7 @@ TEST_CASE("skipping the rolling term at mu_r = 0 changes no bit, any model", "[d
   // multiply-adds differently in one of the copies, and type A and epsd2 compiled in at zero then
   // moved a run's rounding.
   for (RollingModel model : {RollingModel::epsd_type_a, RollingModel::cdt, RollingModel::epsd2}) {
-    INFO("model " << (model == RollingModel::cdt ? "cdt" : model == RollingModel::epsd2 ? "epsd2" : "type A"));
+    INFO("model " << rolling_model_names(model).scene_key);
     s.rolling_model = model;
     same_bits(s, [](SkipUnused& k) { k.rolling = false; });
   }
